@@ -1,0 +1,15 @@
+//! `#[derive(Kinematics)]`: reads a robot's DH table from YAML at compile time and emits closed-form
+//! forward and inverse kinematics as straight-line Rust.
+//!
+//! This is the only file that touches `proc_macro`; everything else works on `proc_macro2` types so
+//! unit tests can call it.
+
+mod expand;
+
+/// Derives forward (and, where the structure allows, closed-form inverse) kinematics for a unit struct
+/// from `#[dh(file = "robot.yaml")]`, a path relative to the crate's `CARGO_MANIFEST_DIR`.
+#[proc_macro_derive(Kinematics, attributes(dh))]
+pub fn derive_kinematics(input: proc_macro::TokenStream) -> proc_macro::TokenStream {
+    let input = syn::parse_macro_input!(input as syn::DeriveInput);
+    expand::derive(&input).into()
+}

@@ -1,0 +1,55 @@
+//! [`IkError`]: why an inverse-kinematics request has no answer.
+
+use std::borrow::Cow;
+
+/// Why inverse kinematics returned no solution.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[non_exhaustive]
+pub enum IkError {
+    /// The pose is out of the arm's reach.
+    #[error("pose unreachable: the wrist centre is {distance:.6} m out of the arm's reach")]
+    Unreachable {
+        /// How far (metres) the wrist centre (or end effector) lies beyond what the arm can reach.
+        distance: f64,
+    },
+    /// The pose is reachable, but every solution violates a joint limit.
+    #[error(
+        "pose reachable, but no solution within the joint limits: joint {joint} (`{name}`) \
+         would need {value:.6}, outside [{lower:.6}, {upper:.6}]"
+    )]
+    OutsideLimits {
+        /// 1-based index of the joint that blocked the closest solution.
+        joint: usize,
+        /// The joint's name.
+        name: Cow<'static, str>,
+        /// The value that joint would need.
+        value: f64,
+        /// Its lower limit.
+        lower: f64,
+        /// Its upper limit.
+        upper: f64,
+    },
+    /// The pose itself is malformed.
+    #[error("invalid pose: {reason}")]
+    InvalidPose {
+        /// What is wrong with it (non-finite values, a rotation that is not orthonormal, ...).
+        reason: Cow<'static, str>,
+    },
+    /// The numeric solver did not converge from the given seed.
+    #[error(
+        "numeric IK did not converge after {iterations} iterations (residual {residual:.3e}); \
+         try a seed closer to the target"
+    )]
+    NoConvergence {
+        /// Iterations spent.
+        iterations: usize,
+        /// Remaining pose error (position metres plus orientation radians).
+        residual: f64,
+    },
+    /// The joint vector given as `current` (or a seed) has the wrong values.
+    #[error("invalid joint vector: {reason}")]
+    InvalidJoints {
+        /// What is wrong with it.
+        reason: Cow<'static, str>,
+    },
+}

@@ -1,0 +1,20 @@
+//! Runtime support for `dh-macro`: the robot description model and its YAML loader, the numeric
+//! reference [`Chain`], the kinematics traits that generated code implements, and the checks that hold
+//! generated code against the chain.
+
+pub use nalgebra;
+
+pub mod chain;
+pub mod description;
+mod ik_error;
+pub mod loader;
+pub mod rng;
+mod solutions;
+mod traits;
+
+pub use chain::Chain;
+pub use description::{Convention, Description, Elementary, IkMode, Joint, JointKind, Limits};
+pub use ik_error::IkError;
+pub use loader::{Diagnostic, LoadError};
+pub use solutions::Solutions;
+pub use traits::{ForwardKinematics, InverseKinematics};

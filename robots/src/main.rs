@@ -1,0 +1,2 @@
+//! `dh`: the command-line tool.
+fn main() {}
