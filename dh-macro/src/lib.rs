@@ -4,7 +4,11 @@
 //! This is the only file that touches `proc_macro`; everything else works on `proc_macro2` types so
 //! unit tests can call it.
 
+mod attr;
 mod expand;
+mod fallback;
+mod ik;
+mod input;
 
 /// Derives forward (and, where the structure allows, closed-form inverse) kinematics for a unit struct
 /// from `#[dh(file = "robot.yaml")]`, a path relative to the crate's `CARGO_MANIFEST_DIR`.
