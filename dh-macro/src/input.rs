@@ -1,11 +1,25 @@
 //! Resolving the YAML path and loading the description, with errors on the path literal.
-// PLACEHOLDER: being written (issue 5). The signatures are the interface.
+//!
+//! The path in `#[dh(file = "...")]` is relative to the directory of the invoking crate's
+//! `Cargo.toml`: [`MANIFEST_DIR_OVERRIDE`] if it is set, else `CARGO_MANIFEST_DIR`. Every error is
+//! attached to the `file = "..."` literal, and names the file as the user wrote it, so messages are
+//! the same on every machine.
 
-use std::path::PathBuf;
+use std::io;
+use std::panic::{self, AssertUnwindSafe};
+use std::path::{Path, PathBuf};
 
 use dh_runtime::Description;
 
 use crate::attr::DhAttr;
+
+/// Environment variable that, when set, replaces `CARGO_MANIFEST_DIR` as the directory `file` is
+/// relative to.
+///
+/// Test harnesses that build code in a scratch crate (trybuild moves `CARGO_MANIFEST_DIR` to its own
+/// project under `target/`) set it to the real crate's directory, as dtolnay suggests in trybuild
+/// issue #202.
+pub const MANIFEST_DIR_OVERRIDE: &str = "DH_MANIFEST_DIR";
 
 /// A loaded, validated description and where it came from.
 pub struct Loaded {
@@ -17,9 +31,128 @@ pub struct Loaded {
 
 /// Resolves `attr.file` against the manifest directory and loads it.
 pub fn load(attr: &DhAttr) -> Result<Loaded, syn::Error> {
-    let dir = std::env::var("CARGO_MANIFEST_DIR").unwrap_or_default();
-    let path = PathBuf::from(dir).join(attr.file.value());
-    let description = Description::from_file(&path)
-        .map_err(|e| syn::Error::new(attr.file.span(), e.to_string()))?;
+    let literal = &attr.file;
+    let written = literal.value();
+    let error = |message: String| syn::Error::new(literal.span(), message);
+
+    let relative = check_relative(&written).map_err(error)?;
+    let manifest_dir = manifest_dir().map_err(error)?;
+    let path = manifest_dir.join(relative);
+    let source =
+        std::fs::read_to_string(&path).map_err(|e| error(read_error(&written, &path, &e)))?;
+    let description = parse_description(&source, &written).map_err(error)?;
     Ok(Loaded { description, path })
+}
+
+/// The path as written, if it is a usable relative path.
+fn check_relative(written: &str) -> Result<&Path, String> {
+    let path = Path::new(written);
+    if written.trim().is_empty() {
+        return Err(
+            "expected a path to the robot's YAML file, relative to the crate's Cargo.toml \
+             (like `\"robot.yaml\"`), found an empty string"
+                .to_owned(),
+        );
+    }
+    // `has_root` also catches `\robot.yaml` on Windows, which is not `is_absolute` there.
+    if path.is_absolute() || path.has_root() {
+        return Err(format!(
+            "`{written}` is an absolute path; write the path relative to the crate's Cargo.toml \
+             (like `\"robots/kr210.yaml\"`), so the crate builds on every machine"
+        ));
+    }
+    Ok(path)
+}
+
+/// The directory relative paths start from.
+fn manifest_dir() -> Result<PathBuf, String> {
+    [MANIFEST_DIR_OVERRIDE, "CARGO_MANIFEST_DIR"]
+        .iter()
+        .find_map(|name| std::env::var_os(name).filter(|dir| !dir.is_empty()))
+        .map(PathBuf::from)
+        .ok_or_else(|| {
+            format!(
+                "cannot tell which directory the path is relative to: neither `{MANIFEST_DIR_OVERRIDE}` \
+                 nor `CARGO_MANIFEST_DIR` is set; build with cargo, or set `{MANIFEST_DIR_OVERRIDE}` \
+                 to the crate's directory"
+            )
+        })
+}
+
+/// What went wrong reading the file, naming it as written and as resolved.
+fn read_error(written: &str, resolved: &Path, error: &io::Error) -> String {
+    let resolved = resolved.display();
+    match error.kind() {
+        io::ErrorKind::NotFound => format!(
+            "cannot find the robot description `{written}`: there is no file at `{resolved}` \
+             (the path is relative to the crate's Cargo.toml)"
+        ),
+        io::ErrorKind::InvalidData => {
+            format!("cannot read `{written}` (at `{resolved}`): the file is not UTF-8 text")
+        }
+        _ => format!("cannot read `{written}` (at `{resolved}`): {error}"),
+    }
+}
+
+/// Parses and validates the YAML text; `written` names it in the loader's rendered errors.
+fn parse_description(source: &str, written: &str) -> Result<Description, String> {
+    // The loader is written never to panic; should it ever, the user still gets a compile error
+    // on the literal instead of "proc-macro derive panicked".
+    let outcome = panic::catch_unwind(AssertUnwindSafe(|| {
+        Description::from_yaml_str(source, written)
+    }));
+    match outcome {
+        Ok(Ok(description)) => Ok(description),
+        Ok(Err(load_error)) => Err(load_error.to_string().trim_end().to_owned()),
+        Err(payload) => {
+            let reason = payload
+                .downcast_ref::<&str>()
+                .map(|s| (*s).to_owned())
+                .or_else(|| payload.downcast_ref::<String>().cloned())
+                .unwrap_or_else(|| "unknown cause".to_owned());
+            Err(format!(
+                "internal error in the dh-runtime loader while reading `{written}`: {reason}; \
+                 please report this with the YAML file"
+            ))
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn accepts_relative_paths() {
+        assert_eq!(
+            check_relative("robots/kr210.yaml"),
+            Ok(Path::new("robots/kr210.yaml"))
+        );
+        assert_eq!(
+            check_relative("../shared/a.yaml"),
+            Ok(Path::new("../shared/a.yaml"))
+        );
+    }
+
+    #[test]
+    fn rejects_absolute_and_empty_paths() {
+        let message = check_relative("/etc/robot.yaml").unwrap_err();
+        assert!(
+            message.starts_with("`/etc/robot.yaml` is an absolute path"),
+            "{message}"
+        );
+        let message = check_relative("  ").unwrap_err();
+        assert!(message.contains("found an empty string"), "{message}");
+    }
+
+    #[test]
+    fn missing_file_names_the_written_and_resolved_path() {
+        let error = io::Error::from(io::ErrorKind::NotFound);
+        let message = read_error("arm.yaml", Path::new("/crate/arm.yaml"), &error);
+        assert!(message.contains("`arm.yaml`"), "{message}");
+        assert!(
+            message.contains("no file at `/crate/arm.yaml`"),
+            "{message}"
+        );
+    }
 }
