@@ -5,15 +5,20 @@
 pub use nalgebra;
 
 pub mod chain;
+pub mod check;
 pub mod description;
+mod fixed_chain;
 mod ik_error;
 pub mod loader;
+pub mod numeric_ik;
+pub mod pose;
 pub mod rng;
 mod solutions;
 mod traits;
 
-pub use chain::Chain;
+pub use chain::{Chain, JointCountMismatch};
 pub use description::{Convention, Description, Elementary, IkMode, Joint, JointKind, Limits};
+pub use fixed_chain::FixedChain;
 pub use ik_error::IkError;
 pub use loader::{Diagnostic, LoadError};
 pub use solutions::Solutions;

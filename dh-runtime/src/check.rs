@@ -1,0 +1,327 @@
+//! Checks that hold any kinematics implementation against the numeric [`Chain`] of the same description.
+//!
+//! - [`forward`]: forward kinematics at random joint vectors, worst position and orientation error;
+//! - [`inverse`]: the round trip q → pose → `inverse(pose)`: is q among the solutions, does every
+//!   solution reproduce the pose and respect the limits, does `inverse_nearest` from a seed near q
+//!   return q.
+//!
+//! Joint vectors are drawn uniformly within the limits by [`random_joints`] from a seeded
+//! [`SplitMix64`], so a run is reproducible from its seed. The checks allocate nothing per sample.
+//!
+//! ```
+//! use dh_runtime::{check, Chain, Convention, Description, FixedChain, IkMode, Joint, JointKind};
+//! let joint = Joint {
+//!     name: "j".into(), kind: JointKind::Revolute,
+//!     alpha: 0.5, a: 1.0, d: 0.2, theta: 0.0, sign: 1.0, limits: None, velocity: None,
+//! };
+//! let description = Description {
+//!     name: "two links".into(), convention: Convention::Modified, ik: IkMode::None,
+//!     joints: vec![joint.clone(), joint].into(), base: (&[][..]).into(), tool: (&[][..]).into(),
+//! };
+//! let chain = Chain::new(&description);
+//! let fixed = FixedChain::<2>::new(chain.clone()).unwrap();
+//! let report = check::forward(&fixed, &chain, 100, 7).unwrap();
+//! assert!(report.worst_position == 0.0 && report.worst_orientation == 0.0);
+//! println!("{report}");
+//! ```
+
+use std::f64::consts::PI;
+use std::fmt;
+
+use crate::chain::JointCountMismatch;
+use crate::description::{Joint, JointKind};
+use crate::pose::pose_error;
+use crate::rng::SplitMix64;
+use crate::{Chain, ForwardKinematics, IkError, InverseKinematics};
+
+/// Where a revolute joint without limits is sampled: [−π, π] radians.
+pub const UNLIMITED_REVOLUTE_RANGE: (f64, f64) = (-PI, PI);
+
+/// Where a prismatic joint without limits is sampled: [0, 1] metres.
+pub const UNLIMITED_PRISMATIC_RANGE: (f64, f64) = (0.0, 1.0);
+
+/// A returned solution must equal the source joint vector within this, in every joint (radians or
+/// metres), for the round trip of [`inverse`] to count it as found.
+pub const ROUND_TRIP_TOLERANCE: f64 = 1e-9;
+
+/// How far beyond a limit (radians or metres) a returned solution may lie before [`inverse`] counts
+/// it as outside the limits: rounding only.
+pub const LIMIT_TOLERANCE: f64 = 1e-12;
+
+/// The largest offset per joint of the seed [`inverse`] gives `inverse_nearest`: the seed is the
+/// source joint vector moved by up to this much in each joint.
+pub const NEAREST_SEED_OFFSET: f64 = 0.01;
+
+/// The interval a joint's random values are drawn from: its limits, or
+/// [`UNLIMITED_REVOLUTE_RANGE`] / [`UNLIMITED_PRISMATIC_RANGE`] when it has none.
+pub fn sample_range(joint: &Joint) -> (f64, f64) {
+    match (joint.limits, joint.kind) {
+        (Some(limits), _) => (limits.lower, limits.upper),
+        (None, JointKind::Revolute) => UNLIMITED_REVOLUTE_RANGE,
+        (None, JointKind::Prismatic) => UNLIMITED_PRISMATIC_RANGE,
+    }
+}
+
+/// A joint vector drawn uniformly within each joint's [`sample_range`].
+pub fn random_joints<const N: usize>(
+    chain: &Chain,
+    rng: &mut SplitMix64,
+) -> Result<[f64; N], JointCountMismatch> {
+    check_dof::<N>(chain)?;
+    Ok(draw(chain, rng))
+}
+
+/// The outcome of [`forward`].
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ForwardReport<const N: usize> {
+    /// Joint vectors compared.
+    pub samples: usize,
+    /// Largest distance between the two tool positions, metres (infinite if a pose was not finite).
+    pub worst_position: f64,
+    /// Largest angle between the two tool orientations, radians (infinite if a pose was not finite).
+    pub worst_orientation: f64,
+    /// The joint vector with the largest sum of both errors.
+    pub worst_q: [f64; N],
+}
+
+impl<const N: usize> ForwardReport<N> {
+    /// Whether both worst errors are within the given bounds.
+    pub fn within(&self, position: f64, orientation: f64) -> bool {
+        self.worst_position <= position && self.worst_orientation <= orientation
+    }
+}
+
+impl<const N: usize> fmt::Display for ForwardReport<N> {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(
+            f,
+            "forward kinematics vs chain over {} samples: worst position error {:.3e} m, \
+             worst orientation error {:.3e} rad, at q = {:?}",
+            self.samples, self.worst_position, self.worst_orientation, self.worst_q
+        )
+    }
+}
+
+/// Compares `fk` with `chain` (the [`Chain`] of the same description) at `samples` random joint
+/// vectors within limits drawn from `seed`.
+pub fn forward<const N: usize, F: ForwardKinematics<N> + ?Sized>(
+    fk: &F,
+    chain: &Chain,
+    samples: usize,
+    seed: u64,
+) -> Result<ForwardReport<N>, JointCountMismatch> {
+    check_dof::<N>(chain)?;
+    let mut rng = SplitMix64::new(seed);
+    let mut report = ForwardReport {
+        samples,
+        worst_position: 0.0,
+        worst_orientation: 0.0,
+        worst_q: [0.0; N],
+    };
+    let mut worst_sum = -1.0;
+    for _ in 0..samples {
+        let q = draw::<N>(chain, &mut rng);
+        let (position, orientation) =
+            finite_or_infinite(pose_error(&fk.forward(&q), &chain.end_pose_unchecked(&q)));
+        report.worst_position = report.worst_position.max(position);
+        report.worst_orientation = report.worst_orientation.max(orientation);
+        if position + orientation > worst_sum {
+            worst_sum = position + orientation;
+            report.worst_q = q;
+        }
+    }
+    Ok(report)
+}
+
+/// The outcome of [`inverse`].
+#[derive(Debug, Clone, PartialEq)]
+pub struct InverseReport<const N: usize> {
+    /// Joint vectors drawn.
+    pub samples: usize,
+    /// Of those, rejected by the caller's filter (e.g. near a wrist singularity) and not checked.
+    pub skipped: usize,
+    /// Checked samples whose source vector was not among the solutions within
+    /// [`ROUND_TRIP_TOLERANCE`] (also counted when `inverse` returned an error).
+    pub misses: usize,
+    /// The first such source vector.
+    pub first_miss: Option<[f64; N]>,
+    /// Checked samples for which `inverse` returned an error.
+    pub errors: usize,
+    /// The first error returned.
+    pub first_error: Option<IkError>,
+    /// Solutions returned in all.
+    pub solutions: usize,
+    /// Solutions lying outside a joint's limits by more than [`LIMIT_TOLERANCE`].
+    pub outside_limits: usize,
+    /// Largest distance between the pose and the chain's pose of any returned solution, metres
+    /// (infinite if one was not finite).
+    pub worst_position: f64,
+    /// Largest such angle, radians.
+    pub worst_orientation: f64,
+    /// Checked samples for which `inverse_nearest`, seeded within [`NEAREST_SEED_OFFSET`] of the
+    /// source, did not return the source within [`ROUND_TRIP_TOLERANCE`] (or returned an error).
+    pub nearest_misses: usize,
+}
+
+impl<const N: usize> InverseReport<N> {
+    /// Samples actually checked.
+    pub fn checked(&self) -> usize {
+        self.samples - self.skipped
+    }
+
+    /// Whether nothing was missed, nothing failed, no solution broke a limit, and every solution
+    /// reproduced the pose within the given bounds.
+    pub fn passes(&self, position: f64, orientation: f64) -> bool {
+        self.misses == 0
+            && self.errors == 0
+            && self.outside_limits == 0
+            && self.nearest_misses == 0
+            && self.worst_position <= position
+            && self.worst_orientation <= orientation
+    }
+}
+
+impl<const N: usize> fmt::Display for InverseReport<N> {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(
+            f,
+            "inverse kinematics round trip over {} samples ({} skipped by the filter): \
+             {} misses, {} errors, {} nearest misses, {} solutions ({} outside limits), \
+             worst reproduction error {:.3e} m / {:.3e} rad",
+            self.samples,
+            self.skipped,
+            self.misses,
+            self.errors,
+            self.nearest_misses,
+            self.solutions,
+            self.outside_limits,
+            self.worst_position,
+            self.worst_orientation
+        )?;
+        if let Some(q) = &self.first_miss {
+            write!(f, "; first miss at q = {q:?}")?;
+        }
+        if let Some(e) = &self.first_error {
+            write!(f, "; first error: {e}")?;
+        }
+        Ok(())
+    }
+}
+
+/// The round trip at `samples` random joint vectors within limits drawn from `seed`: each vector q
+/// that `keep` accepts is mapped to its pose by `chain`, then `ik.inverse` must contain q within
+/// [`ROUND_TRIP_TOLERANCE`] (exactly q, not a 2π-equivalent), every solution must reproduce the pose
+/// (measured with `chain`) and lie within limits, and `ik.inverse_nearest` seeded near q must return q.
+pub fn inverse<const N: usize, K: InverseKinematics<N> + ?Sized>(
+    ik: &K,
+    chain: &Chain,
+    samples: usize,
+    seed: u64,
+    mut keep: impl FnMut(&[f64; N]) -> bool,
+) -> Result<InverseReport<N>, JointCountMismatch> {
+    check_dof::<N>(chain)?;
+    let joints = &chain.description().joints;
+    let mut rng = SplitMix64::new(seed);
+    let mut report = InverseReport {
+        samples,
+        skipped: 0,
+        misses: 0,
+        first_miss: None,
+        errors: 0,
+        first_error: None,
+        solutions: 0,
+        outside_limits: 0,
+        worst_position: 0.0,
+        worst_orientation: 0.0,
+        nearest_misses: 0,
+    };
+    for _ in 0..samples {
+        let q = draw::<N>(chain, &mut rng);
+        let mut near = q;
+        for value in near.iter_mut() {
+            *value += rng.uniform(-NEAREST_SEED_OFFSET, NEAREST_SEED_OFFSET);
+        }
+        if !keep(&q) {
+            report.skipped += 1;
+            continue;
+        }
+        let pose = chain.end_pose_unchecked(&q);
+        let mut found = false;
+        match ik.inverse(&pose) {
+            Ok(solutions) => {
+                report.solutions += solutions.len();
+                for solution in solutions.iter() {
+                    found |= max_difference(solution, &q) <= ROUND_TRIP_TOLERANCE;
+                    let within = solution
+                        .iter()
+                        .zip(joints.iter())
+                        .all(|(v, j)| j.limits.is_none_or(|l| l.contains(*v, LIMIT_TOLERANCE)));
+                    if !within {
+                        report.outside_limits += 1;
+                    }
+                    let (position, orientation) =
+                        finite_or_infinite(pose_error(&chain.end_pose_unchecked(solution), &pose));
+                    report.worst_position = report.worst_position.max(position);
+                    report.worst_orientation = report.worst_orientation.max(orientation);
+                }
+            }
+            Err(e) => {
+                report.errors += 1;
+                if report.first_error.is_none() {
+                    report.first_error = Some(e);
+                }
+            }
+        }
+        if !found {
+            report.misses += 1;
+            report.first_miss.get_or_insert(q);
+        }
+        let nearest_ok = ik
+            .inverse_nearest(&pose, &near)
+            .is_ok_and(|n| max_difference(&n, &q) <= ROUND_TRIP_TOLERANCE);
+        if !nearest_ok {
+            report.nearest_misses += 1;
+        }
+    }
+    Ok(report)
+}
+
+fn check_dof<const N: usize>(chain: &Chain) -> Result<(), JointCountMismatch> {
+    if chain.dof() == N {
+        Ok(())
+    } else {
+        Err(JointCountMismatch {
+            expected: chain.dof(),
+            found: N,
+        })
+    }
+}
+
+/// A random joint vector; `N` is already known to be the chain's joint count.
+fn draw<const N: usize>(chain: &Chain, rng: &mut SplitMix64) -> [f64; N] {
+    let mut q = [0.0; N];
+    for (value, joint) in q.iter_mut().zip(chain.description().joints.iter()) {
+        let (lower, upper) = sample_range(joint);
+        *value = rng.uniform(lower, upper);
+    }
+    q
+}
+
+fn max_difference<const N: usize>(a: &[f64; N], b: &[f64; N]) -> f64 {
+    a.iter()
+        .zip(b.iter())
+        .map(|(x, y)| (x - y).abs())
+        .fold(0.0, |worst, d| {
+            if d.is_nan() {
+                f64::INFINITY
+            } else {
+                worst.max(d)
+            }
+        })
+}
+
+/// NaN errors (from a non-finite pose) become infinite so that `max` cannot drop them.
+fn finite_or_infinite((position, orientation): (f64, f64)) -> (f64, f64) {
+    let fix = |v: f64| if v.is_nan() { f64::INFINITY } else { v };
+    (fix(position), fix(orientation))
+}
