@@ -1,11 +1,27 @@
 //! Loading a [`Description`] from YAML, with located errors.
-// PLACEHOLDER: being written (issue 2, loader). Signatures are fixed; bodies are not.
+//!
+//! The text is parsed by yaml-rust2 into a tree of located nodes ([`yaml`]), its values are
+//! evaluated as constant expressions ([`expr`]), and the whole is checked against the format
+//! ([`validate`]). Every independent problem becomes a [`Diagnostic`]; a [`LoadError`] holds them
+//! all, in file order, and renders them like rustc does ([`render`]).
+
+mod expr;
+mod libyaml;
+mod render;
+mod suggest;
+mod validate;
+mod yaml;
 
 use std::path::Path;
 
 use crate::Description;
 
+pub use validate::MAX_JOINTS;
+
 /// Everything wrong with one description file, each problem located by line and column.
+///
+/// Its `Display` renders one rustc-style block per diagnostic: the message, `--> origin:line:column`,
+/// the offending source line and a caret under the problem.
 #[derive(Debug, Clone, PartialEq)]
 pub struct LoadError {
     /// The file name or origin label the text came from, as given.
@@ -19,33 +35,174 @@ pub struct LoadError {
 pub struct Diagnostic {
     /// 1-based line (0 when the problem has no place in the text, e.g. a missing file).
     pub line: usize,
-    /// 1-based column.
+    /// 1-based column, counted in characters.
     pub column: usize,
-    /// The key the problem is about (`alpha`, `joints[2].theta`), if any.
+    /// The key the problem is about (`alpha`, `joints[2].theta`; joints and transforms are
+    /// numbered from 1, like the joint variables), if any.
     pub key: Option<String>,
     /// What is wrong and what is expected.
     pub message: String,
+    /// How many characters the caret underlines (at least 1).
+    pub width: usize,
+    /// A short remark printed after the caret (`did you mean `alpha`?`), if any.
+    pub label: Option<String>,
+    /// How to fix it, printed as `= help: ...`, if there is more to say.
+    pub help: Option<String>,
+    /// The text of line `line`, for the rendering; filled in by the loader.
+    pub source_line: Option<String>,
 }
 
-impl std::fmt::Display for LoadError {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        for d in &self.diagnostics {
-            writeln!(f, "{}:{}:{}: {}", self.origin, d.line, d.column, d.message)?;
+impl Diagnostic {
+    /// A diagnostic at `line:column` with a one-character caret and nothing else attached.
+    pub fn new(line: usize, column: usize, message: impl Into<String>) -> Self {
+        Diagnostic {
+            line,
+            column,
+            key: None,
+            message: message.into(),
+            width: 1,
+            label: None,
+            help: None,
+            source_line: None,
         }
-        Ok(())
+    }
+
+    /// Names the key the problem is about; an empty key means the document as a whole.
+    pub fn with_key(mut self, key: impl Into<String>) -> Self {
+        let key = key.into();
+        self.key = (!key.is_empty()).then_some(key);
+        self
+    }
+
+    /// Sets how many characters the caret underlines.
+    pub fn with_width(mut self, width: usize) -> Self {
+        self.width = width.max(1);
+        self
+    }
+
+    /// Sets the remark printed after the caret.
+    pub fn with_label(mut self, label: impl Into<String>) -> Self {
+        self.label = Some(label.into());
+        self
+    }
+
+    /// Sets the `= help:` line.
+    pub fn with_help(mut self, help: impl Into<String>) -> Self {
+        self.help = Some(help.into());
+        self
     }
 }
 
 impl std::error::Error for LoadError {}
 
+impl LoadError {
+    /// A problem with no place in any text, such as a file that cannot be read.
+    pub fn unlocated(origin: impl Into<String>, message: impl Into<String>) -> Self {
+        LoadError {
+            origin: origin.into(),
+            diagnostics: vec![Diagnostic::new(0, 0, message)],
+        }
+    }
+}
+
 impl Description {
     /// Parses and validates a description; `origin` names the text in error messages.
-    pub fn from_yaml_str(_source: &str, _origin: &str) -> Result<Description, LoadError> {
-        todo!("loader")
+    ///
+    /// Every problem of the text is reported, each with its line, column and key.
+    ///
+    /// ```
+    /// use dh_runtime::{Description, JointKind};
+    ///
+    /// let yaml = "
+    /// name: two links
+    /// joints:
+    ///   - { alpha: 0, a: 0,   d: 0.5, theta: q1 }
+    ///   - { alpha: 0, a: 0.4, d: 0,   theta: q2 - pi/2, limits: [-90deg, 90deg] }
+    /// tool:
+    ///   - tx: 0.3
+    /// ";
+    /// let robot = Description::from_yaml_str(yaml, "two_links.yaml")?;
+    /// assert_eq!(robot.dof(), 2);
+    /// assert_eq!(robot.joints[1].name, "joint_2");
+    /// assert_eq!(robot.joints[1].kind, JointKind::Revolute);
+    /// assert_eq!(robot.joints[1].theta, -std::f64::consts::FRAC_PI_2);
+    ///
+    /// let error = Description::from_yaml_str("name: x\njoints:\n  - { alpah: 0 }\n", "bad.yaml")
+    ///     .unwrap_err();
+    /// assert!(error.to_string().contains("--> bad.yaml:3:7"));
+    /// assert!(error.to_string().contains("did you mean `alpha`?"));
+    /// # Ok::<(), dh_runtime::LoadError>(())
+    /// ```
+    pub fn from_yaml_str(source: &str, origin: &str) -> Result<Description, LoadError> {
+        let tree = yaml::parse(source);
+        let mut diagnostics: Vec<Diagnostic> = Vec::new();
+        if tree.syntax_error {
+            // libyaml, the reference implementation, often words the problem better.
+            if let Some(better) = libyaml::syntax_error(source) {
+                diagnostics.push(better);
+            }
+        }
+        if diagnostics.is_empty() {
+            diagnostics.extend(tree.problems.iter().map(|problem| {
+                Diagnostic::new(
+                    problem.mark.line,
+                    problem.mark.column,
+                    problem.message.clone(),
+                )
+                .with_width(problem.width)
+                .with_label(problem.label.clone())
+            }));
+        }
+        let mut validator = validate::Validator::default();
+        let description = if tree.syntax_error {
+            None
+        } else {
+            validator.description(tree.root.as_ref())
+        };
+        diagnostics.append(&mut validator.diagnostics);
+        match description {
+            Some(description) if diagnostics.is_empty() => Ok(description),
+            _ => Err(LoadError {
+                origin: origin.to_string(),
+                diagnostics: attach_source_lines(source, diagnostics),
+            }),
+        }
     }
 
-    /// Reads and parses a description file.
-    pub fn from_file(_path: impl AsRef<Path>) -> Result<Description, LoadError> {
-        todo!("loader")
+    /// Reads and parses a description file; errors name the file by `path` as given.
+    pub fn from_file(path: impl AsRef<Path>) -> Result<Description, LoadError> {
+        let path = path.as_ref();
+        Self::from_file_named(path, &path.display().to_string())
     }
+
+    /// Reads and parses the file at `path`, naming it `origin` in errors (e.g. the path as the
+    /// user wrote it, when `path` is resolved against a manifest directory).
+    pub fn from_file_named(path: impl AsRef<Path>, origin: &str) -> Result<Description, LoadError> {
+        let path = path.as_ref();
+        let source = std::fs::read_to_string(path).map_err(|error| {
+            LoadError::unlocated(
+                origin,
+                format!(
+                    "cannot read the robot description `{}`: {error}",
+                    path.display()
+                ),
+            )
+        })?;
+        Self::from_yaml_str(&source, origin)
+    }
+}
+
+/// Sorts the diagnostics into file order and gives each the text of its line.
+fn attach_source_lines(source: &str, mut diagnostics: Vec<Diagnostic>) -> Vec<Diagnostic> {
+    diagnostics.sort_by_key(|d| (d.line, d.column));
+    diagnostics.dedup();
+    let lines: Vec<&str> = source.split('\n').collect();
+    for diagnostic in &mut diagnostics {
+        if diagnostic.line >= 1 {
+            diagnostic.source_line = lines
+                .get(diagnostic.line - 1)
+                .map(|line| line.trim_end_matches('\r').to_string());
+        }
+    }
+    diagnostics
 }
