@@ -9,6 +9,9 @@ mod expand;
 mod fallback;
 mod ik;
 mod input;
+mod symbolic;
+#[cfg(test)]
+mod test_robots;
 
 /// Derives forward (and, where the structure allows, closed-form inverse) kinematics for a unit struct
 /// from `#[dh(file = "robot.yaml")]`, a path relative to the crate's `CARGO_MANIFEST_DIR`.

@@ -1,0 +1,189 @@
+//! [`Model`]: the symbolic kinematics of a description — simplified link transforms, parallel-axis
+//! groups, the frames and the full chain — from which code and documentation are generated.
+
+use std::ops::Range;
+
+use dh_runtime::{Convention, Description, Elementary, JointKind};
+
+use super::angle::shift;
+use super::matrix::Transform;
+
+/// A named, simplified transform, as shown in the documentation.
+#[derive(Debug, Clone)]
+pub struct Named {
+    /// `T_0_1`, `T_6_G`, `T_0_3`, ...
+    pub name: String,
+    /// The matrix.
+    pub transform: Transform,
+}
+
+/// The symbolic model of one robot.
+#[derive(Debug, Clone)]
+pub struct Model {
+    /// Number of joints.
+    pub dof: usize,
+    /// The fixed transform before the first joint.
+    pub base: Transform,
+    /// One transform per DH row, frame `i` to frame `i + 1`.
+    pub links: Vec<Transform>,
+    /// The fixed transform after the last joint.
+    pub tool: Transform,
+    /// Maximal runs of consecutive revolute joints with parallel axes (singletons included), in order;
+    /// their rotations combine into one about the sum (or difference) of their angles.
+    pub groups: Vec<Range<usize>>,
+    /// The product of each group's links, with sum angles merged.
+    pub group_transforms: Vec<Transform>,
+    /// What the documentation shows: each link, the tool split into its DH part and its frame
+    /// correction, the frames `T_0_i` (i ≥ 2), and the full chain.
+    pub shown: Vec<Named>,
+}
+
+impl Model {
+    /// Builds and simplifies the model of `description`.
+    pub fn new(description: &Description) -> Self {
+        let dof = description.dof();
+        let convention = description.convention;
+        let links: Vec<Transform> = description
+            .joints
+            .iter()
+            .enumerate()
+            .map(|(i, joint)| Transform::dh_row(convention, joint, i))
+            .collect();
+        let groups = parallel_groups(description);
+        let group_transforms = groups
+            .iter()
+            .map(|range| product(&links[range.clone()]))
+            .collect();
+        let base = Transform::compose(&description.base);
+        let tool = Transform::compose(&description.tool);
+        let shown = shown_transforms(description, &links, &base);
+        Model {
+            dof,
+            base,
+            links,
+            tool,
+            groups,
+            group_transforms,
+            shown,
+        }
+    }
+
+    /// The group containing joint `joint`.
+    pub fn group_of(&self, joint: usize) -> usize {
+        self.groups
+            .iter()
+            .position(|r| r.contains(&joint))
+            .expect("groups cover every joint")
+    }
+}
+
+/// The product of `links` with sum angles merged.
+pub fn product(links: &[Transform]) -> Transform {
+    let mut t = links
+        .iter()
+        .fold(Transform::identity(), |acc, link| acc.mul(link));
+    t.merge_sum_angles();
+    t
+}
+
+/// Whether the axes of joints `i` and `i + 1` are parallel (the twist between them is 0 or π).
+fn parallel_to_next(description: &Description, i: usize) -> bool {
+    let twist = match description.convention {
+        Convention::Modified => description.joints[i + 1].alpha,
+        Convention::Standard => description.joints[i].alpha,
+    };
+    let (quarter_turns, rest) = shift(twist);
+    rest == 0.0 && quarter_turns % 2 == 0
+}
+
+fn parallel_groups(description: &Description) -> Vec<Range<usize>> {
+    let joints = &description.joints;
+    let mut groups: Vec<Range<usize>> = Vec::new();
+    for i in 0..joints.len() {
+        let extends = i > 0
+            && joints[i - 1].kind == JointKind::Revolute
+            && joints[i].kind == JointKind::Revolute
+            && parallel_to_next(description, i - 1);
+        match groups.last_mut() {
+            Some(last) if extends => last.end = i + 1,
+            _ => groups.push(i..i + 1),
+        }
+    }
+    groups
+}
+
+fn shown_transforms(
+    description: &Description,
+    links: &[Transform],
+    base: &Transform,
+) -> Vec<Named> {
+    let dof = links.len();
+    let mut shown = Vec::new();
+    if !description.base.is_empty() {
+        shown.push(Named {
+            name: "T_base_0".into(),
+            transform: base.clone(),
+        });
+    }
+    for (i, link) in links.iter().enumerate() {
+        shown.push(Named {
+            name: format!("T_{}_{}", i, i + 1),
+            transform: link.clone(),
+        });
+    }
+    // The tool list up to its last translation is the DH gripper row (`T_6_G`); the rotations after it
+    // only re-orient the gripper frame (the write-up's correction matrix).
+    let split = description
+        .tool
+        .iter()
+        .rposition(|e| matches!(e, Elementary::Tx(_) | Elementary::Ty(_) | Elementary::Tz(_)))
+        .map_or(0, |n| n + 1);
+    let (gripper, correction) = description.tool.split_at(split);
+    if !gripper.is_empty() {
+        shown.push(Named {
+            name: format!("T_{dof}_G"),
+            transform: Transform::compose(gripper),
+        });
+    }
+    if !correction.is_empty() {
+        let from = if gripper.is_empty() {
+            dof.to_string()
+        } else {
+            "G".into()
+        };
+        shown.push(Named {
+            name: format!("T_{from}_tool"),
+            transform: Transform::compose(correction),
+        });
+    }
+    for end in 2..=dof {
+        shown.push(Named {
+            name: format!("T_0_{end}"),
+            transform: product(&links[..end]),
+        });
+    }
+    let start = if description.base.is_empty() {
+        "0"
+    } else {
+        "base"
+    };
+    let end = if !correction.is_empty() {
+        "tool".to_string()
+    } else if !gripper.is_empty() {
+        "G".to_string()
+    } else {
+        dof.to_string()
+    };
+    // Without base and tool the full chain is `T_0_N`, already shown.
+    if !description.base.is_empty() || !description.tool.is_empty() {
+        let mut full = base
+            .mul(&product(links))
+            .mul(&Transform::compose(&description.tool));
+        full.merge_sum_angles();
+        shown.push(Named {
+            name: format!("T_{start}_{end}"),
+            transform: full,
+        });
+    }
+    shown
+}
