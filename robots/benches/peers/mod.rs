@@ -1,0 +1,222 @@
+//! The peer kinematics libraries, set up for the same robots and joint coordinates as ours.
+//!
+//! Shared by the benchmarks (`mod peers;`) and by `tests/tests/peers_agree.rs` (which includes this
+//! file by `#[path]`), so the benchmarks measure exactly the models that the test proves equal to our
+//! chains. Poses cross the library boundaries as plain numbers: rs-opw-kinematics uses glam, `k` uses
+//! nalgebra 0.30 and we use nalgebra 0.35.
+
+use dh_runtime::nalgebra::{Isometry3, Quaternion, Translation3, UnitQuaternion, Vector3};
+use dh_runtime::Description;
+use rs_opw_kinematics::glam::{DQuat, DVec3};
+use rs_opw_kinematics::kinematic_traits::{Kinematics, Pose};
+use rs_opw_kinematics::kinematics_impl::OPWKinematics;
+use rs_opw_kinematics::parameters::opw_kinematics::Parameters;
+
+/// An rs-opw-kinematics model and the fixed rotation between our tool frame and its flange frame.
+pub struct OpwPeer {
+    /// The solver, without joint constraints (it then returns every solution wrapped into [-π, π]).
+    pub kinematics: OPWKinematics,
+    /// rs-opw's flange frame in our tool frame: `flange = tool * tool_to_flange`.
+    tool_to_flange: Isometry3<f64>,
+}
+
+impl OpwPeer {
+    /// The KUKA KR210 of `robots/kr210.yaml`: the write-up's DH table in OPW form. Its flange frame
+    /// is the URDF gripper frame (our tool frame) rotated by +90° about y.
+    pub fn kr210() -> Self {
+        let parameters = Parameters {
+            a1: 0.35,
+            a2: 0.054,
+            b: 0.0,
+            c1: 0.75,
+            c2: 1.25,
+            c3: 1.5,
+            c4: 0.303,
+            offsets: [0.0, 0.0, -std::f64::consts::FRAC_PI_2, 0.0, 0.0, 0.0],
+            sign_corrections: [1; 6],
+            ..Parameters::new()
+        };
+        Self::new(parameters, rotation_y(std::f64::consts::FRAC_PI_2))
+    }
+
+    /// The ABB IRB 2400/10 of `robots/irb2400.yaml`, from rs-opw's own published parameters. Our
+    /// tool frame is ROS-Industrial's tool0 (x out of the flange), rs-opw's flange has z out of it.
+    pub fn irb2400() -> Self {
+        Self::new(
+            Parameters::irb2400_10(),
+            rotation_y(std::f64::consts::FRAC_PI_2),
+        )
+    }
+
+    /// The FANUC M-20iA of `robots/m20ia.yaml`, from rs-opw's own published parameters, whose
+    /// flange frame is ROS-Industrial's tool0 (our tool frame).
+    pub fn m20ia() -> Self {
+        Self::new(Parameters::fanuc_m20ia(), Isometry3::identity())
+    }
+
+    fn new(parameters: Parameters, tool_to_flange: Isometry3<f64>) -> Self {
+        OpwPeer {
+            kinematics: OPWKinematics::new(parameters),
+            tool_to_flange,
+        }
+    }
+
+    /// The flange pose, in rs-opw's own type, that corresponds to our tool pose `tool`.
+    pub fn flange_pose(&self, tool: &Isometry3<f64>) -> Pose {
+        let flange = tool * self.tool_to_flange;
+        let t = flange.translation.vector;
+        let r = flange.rotation.quaternion().coords;
+        Pose::from_parts(
+            DVec3::new(t.x, t.y, t.z),
+            DQuat::from_xyzw(r.x, r.y, r.z, r.w),
+        )
+    }
+
+    /// Our tool pose at joint values `q`, computed by rs-opw.
+    pub fn forward(&self, q: &[f64; 6]) -> Isometry3<f64> {
+        let flange = self.kinematics.forward(q);
+        let t = flange.translation;
+        let r = flange.rotation;
+        let flange = Isometry3::from_parts(
+            Translation3::new(t.x, t.y, t.z),
+            UnitQuaternion::new_normalize(Quaternion::new(r.w, r.x, r.y, r.z)),
+        );
+        flange * self.tool_to_flange.inverse()
+    }
+
+    /// Every solution rs-opw finds for our tool pose `tool` (each joint wrapped into [-π, π]).
+    pub fn inverse(&self, tool: &Isometry3<f64>) -> Vec<[f64; 6]> {
+        self.kinematics.inverse(&self.flange_pose(tool))
+    }
+}
+
+fn rotation_y(angle: f64) -> Isometry3<f64> {
+    Isometry3::from_parts(
+        Translation3::identity(),
+        UnitQuaternion::from_axis_angle(&Vector3::y_axis(), angle),
+    )
+}
+
+/// One URDF joint: its origin (translation only; the KR210's URDF has no origin rotations) and, for
+/// a revolute joint, its axis.
+struct UrdfJoint {
+    name: &'static str,
+    origin: [f64; 3],
+    axis: Option<[f64; 3]>,
+}
+
+/// The KR210's URDF joints (kuka_arm's kr210.urdf.xacro), base to gripper frame.
+const KR210_URDF: [UrdfJoint; 7] = [
+    UrdfJoint {
+        name: "joint_1",
+        origin: [0.0, 0.0, 0.33],
+        axis: Some([0.0, 0.0, 1.0]),
+    },
+    UrdfJoint {
+        name: "joint_2",
+        origin: [0.35, 0.0, 0.42],
+        axis: Some([0.0, 1.0, 0.0]),
+    },
+    UrdfJoint {
+        name: "joint_3",
+        origin: [0.0, 0.0, 1.25],
+        axis: Some([0.0, 1.0, 0.0]),
+    },
+    UrdfJoint {
+        name: "joint_4",
+        origin: [0.96, 0.0, -0.054],
+        axis: Some([1.0, 0.0, 0.0]),
+    },
+    UrdfJoint {
+        name: "joint_5",
+        origin: [0.54, 0.0, 0.0],
+        axis: Some([0.0, 1.0, 0.0]),
+    },
+    UrdfJoint {
+        name: "joint_6",
+        origin: [0.193, 0.0, 0.0],
+        axis: Some([1.0, 0.0, 0.0]),
+    },
+    UrdfJoint {
+        name: "gripper_joint",
+        origin: [0.11, 0.0, 0.0],
+        axis: None,
+    },
+];
+
+/// The KR210 as a `k` serial chain built from its URDF joint origins, with the joint limits of
+/// `description` (which must be the KR210's) so that `k`'s IK clamps like ours.
+pub fn k_kr210(description: &Description) -> k::SerialChain<f64> {
+    let mut limits = description
+        .joints
+        .iter()
+        .map(|joint| joint.limits.map(|l| k::joint::Range::new(l.lower, l.upper)));
+    let nodes: Vec<k::Node<f64>> = KR210_URDF
+        .iter()
+        .map(|joint| {
+            let joint_type = match joint.axis {
+                Some([x, y, z]) => k::JointType::Rotational {
+                    axis: k::nalgebra::Unit::new_normalize(k::Vector3::new(x, y, z)),
+                },
+                None => k::JointType::Fixed,
+            };
+            let limits = if joint.axis.is_some() {
+                limits.next().flatten()
+            } else {
+                None
+            };
+            let [x, y, z] = joint.origin;
+            k::NodeBuilder::new()
+                .name(joint.name)
+                .joint_type(joint_type)
+                .translation(k::Translation3::new(x, y, z))
+                .limits(limits)
+                .into_node()
+        })
+        .collect();
+    for pair in nodes.windows(2) {
+        pair[1].set_parent(&pair[0]);
+    }
+    k::SerialChain::from_end(nodes.last().expect("the KR210 has joints"))
+}
+
+/// Our tool pose at joint values `q`, computed by `k` (which caches nothing on this path).
+pub fn k_forward(chain: &k::SerialChain<f64>, q: &[f64; 6]) -> Isometry3<f64> {
+    chain.set_joint_positions_unchecked(q);
+    from_k(&chain.end_transform())
+}
+
+/// Runs `k`'s Jacobian IK for the tool pose `target` (already in `k`'s type, see [`to_k`]) from
+/// the joint values `seed`, and returns the joint values it converged to.
+pub fn k_inverse(
+    solver: &k::JacobianIkSolver<f64>,
+    chain: &k::SerialChain<f64>,
+    target: &k::Isometry3<f64>,
+    seed: &[f64; 6],
+) -> Result<[f64; 6], k::Error> {
+    use k::InverseKinematicsSolver;
+    chain.set_joint_positions_unchecked(seed);
+    solver.solve(chain, target)?;
+    let mut q = [0.0; 6];
+    q.copy_from_slice(&chain.joint_positions());
+    Ok(q)
+}
+
+/// A pose in `k`'s nalgebra version.
+pub fn to_k(pose: &Isometry3<f64>) -> k::Isometry3<f64> {
+    let t = pose.translation.vector;
+    let r = pose.rotation.quaternion().coords;
+    k::Isometry3::from_parts(
+        k::Translation3::new(t.x, t.y, t.z),
+        k::UnitQuaternion::new_normalize(k::nalgebra::Quaternion::new(r.w, r.x, r.y, r.z)),
+    )
+}
+
+fn from_k(pose: &k::Isometry3<f64>) -> Isometry3<f64> {
+    let t = pose.translation.vector;
+    let r = pose.rotation.quaternion().coords;
+    Isometry3::from_parts(
+        Translation3::new(t.x, t.y, t.z),
+        UnitQuaternion::new_normalize(Quaternion::new(r.w, r.x, r.y, r.z)),
+    )
+}
