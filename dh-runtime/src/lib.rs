@@ -8,6 +8,7 @@ pub mod chain;
 pub mod check;
 pub mod description;
 mod fixed_chain;
+pub mod ik;
 mod ik_error;
 pub mod loader;
 pub mod numeric_ik;

@@ -1,0 +1,142 @@
+//! Joint angles modulo 2π: wrapping, and every 2π-equivalent of an angle inside a joint's limits.
+
+use std::f64::consts::{PI, TAU};
+
+/// How far (radians) a value may lie outside a limit and still count as inside; such a value is
+/// clamped onto the limit (it reproduces the pose to the same tolerance).
+pub const LIMIT_TOLERANCE: f64 = 1e-12;
+
+/// Most 2π-equivalents of one joint the solver enumerates (the compile-time capacity check keeps the
+/// product over all joints within [`Solutions::CAPACITY`](crate::Solutions::CAPACITY)).
+pub const MAX_EQUIVALENTS: usize = 8;
+
+/// `angle` wrapped into `(−π, π]`.
+///
+/// ```
+/// use dh_runtime::ik::angles::wrap;
+/// assert!((wrap(3.0 * std::f64::consts::PI) - std::f64::consts::PI).abs() < 1e-15);
+/// assert_eq!(wrap(0.5), 0.5);
+/// ```
+#[inline]
+pub fn wrap(angle: f64) -> f64 {
+    if angle > -PI && angle <= PI {
+        return angle;
+    }
+    let wrapped = angle - TAU * ((angle + PI) / TAU).floor();
+    if wrapped <= -PI {
+        wrapped + TAU
+    } else {
+        wrapped
+    }
+}
+
+/// The most 2π-equivalents any angle can have inside `[lower, upper]`.
+///
+/// ```
+/// use dh_runtime::ik::angles::max_equivalents;
+/// assert_eq!(max_equivalents(-350f64.to_radians(), 350f64.to_radians()), 2);
+/// assert_eq!(max_equivalents(-45f64.to_radians(), 85f64.to_radians()), 1);
+/// ```
+pub fn max_equivalents(lower: f64, upper: f64) -> usize {
+    ((upper - lower + 2.0 * LIMIT_TOLERANCE) / TAU).floor() as usize + 1
+}
+
+/// Writes every `angle + 2πk` inside `[lower, upper]` (ascending) into `out` and returns how many;
+/// `None` limits mean the joint turns freely, and the single value is `angle` wrapped into `(−π, π]`.
+#[inline]
+pub fn equivalents(
+    angle: f64,
+    limits: Option<(f64, f64)>,
+    out: &mut [f64; MAX_EQUIVALENTS],
+) -> usize {
+    let Some((lower, upper)) = limits else {
+        out[0] = wrap(angle);
+        return 1;
+    };
+    let first = ((lower - LIMIT_TOLERANCE - angle) / TAU).ceil();
+    let mut count = 0;
+    let mut k = first;
+    while count < MAX_EQUIVALENTS {
+        let value = angle + TAU * k;
+        if value > upper + LIMIT_TOLERANCE {
+            break;
+        }
+        out[count] = value.clamp(lower, upper);
+        count += 1;
+        k += 1.0;
+    }
+    count
+}
+
+/// How far the 2π-equivalent of `angle` nearest to `[lower, upper]` lies outside it, and that value.
+pub fn nearest_outside(angle: f64, lower: f64, upper: f64) -> (f64, f64) {
+    let below = angle + TAU * ((upper - angle) / TAU).floor();
+    let above = below + TAU;
+    let (gap_below, gap_above) = (lower - below, above - upper);
+    if gap_below <= gap_above {
+        (gap_below.max(0.0), below)
+    } else {
+        (gap_above.max(0.0), above)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn wrap_stays_in_half_open_interval() {
+        for k in -5..=5 {
+            for base in [-PI + 1e-9, -1.0, 0.0, 2.0, PI] {
+                let w = wrap(base + TAU * k as f64);
+                assert!(w > -PI && w <= PI, "{w}");
+                assert!((w - base).abs() < 1e-12, "{base} {k} {w}");
+            }
+        }
+    }
+
+    #[test]
+    fn equivalents_cover_multi_turn_ranges() {
+        let mut out = [0.0; MAX_EQUIVALENTS];
+        let limits = Some((-350f64.to_radians(), 350f64.to_radians()));
+        let n = equivalents(0.5, limits, &mut out);
+        assert_eq!(&out[..n], &[0.5 - TAU, 0.5]);
+        let n = equivalents(-6.0, limits, &mut out);
+        assert_eq!(n, 2);
+        assert!((out[0] + 6.0).abs() < 1e-15 && (out[1] - (TAU - 6.0)).abs() < 1e-15);
+        let n = equivalents(
+            3.0,
+            Some((-45f64.to_radians(), 85f64.to_radians())),
+            &mut out,
+        );
+        assert_eq!(n, 0);
+        let n = equivalents(
+            -3.0,
+            Some((-210f64.to_radians(), 65f64.to_radians())),
+            &mut out,
+        );
+        assert_eq!(&out[..n], &[-3.0]);
+        let n = equivalents(
+            3.0,
+            Some((-210f64.to_radians(), 65f64.to_radians())),
+            &mut out,
+        );
+        assert_eq!(&out[..n], &[3.0 - TAU]);
+    }
+
+    #[test]
+    fn equivalents_clamp_values_within_tolerance_onto_the_limit() {
+        let mut out = [0.0; MAX_EQUIVALENTS];
+        let n = equivalents(1.0 + 1e-13, Some((-1.0, 1.0)), &mut out);
+        assert_eq!(&out[..n], &[1.0]);
+    }
+
+    #[test]
+    fn nearest_outside_reports_the_smallest_gap() {
+        let (gap, value) = nearest_outside(3.0, -1.0, 1.0);
+        assert!((gap - 2.0).abs() < 1e-15 && value == 3.0);
+        let (gap, value) = nearest_outside(-2.0, -1.0, 1.0);
+        assert!((gap - 1.0).abs() < 1e-15 && value == -2.0);
+        assert_eq!(nearest_outside(0.5, -1.0, 1.0).0, 0.0);
+    }
+}
