@@ -12,6 +12,7 @@ pub mod ik;
 mod ik_error;
 pub mod loader;
 pub mod numeric_ik;
+mod op_counts;
 pub mod pose;
 pub mod rng;
 mod solutions;
@@ -22,5 +23,6 @@ pub use description::{Convention, Description, Elementary, IkMode, Joint, JointK
 pub use fixed_chain::FixedChain;
 pub use ik_error::IkError;
 pub use loader::{Diagnostic, LoadError};
+pub use op_counts::OpCounts;
 pub use solutions::Solutions;
 pub use traits::{ForwardKinematics, InverseKinematics};
