@@ -128,6 +128,12 @@ pub(crate) struct Validator {
     pub diagnostics: Vec<Diagnostic>,
 }
 
+/// A mapping's entries for each allowed key, and the allowed keys that unknown ones were taken for.
+struct Fields<'n, const N: usize> {
+    found: [Option<&'n Entry>; N],
+    suggested: Vec<&'static str>,
+}
+
 /// A joint's value that may hold the joint variable, with the node it came from.
 struct Term<'n> {
     value: Affine,
@@ -164,8 +170,10 @@ impl Validator {
             }
             return None;
         };
-        let [name, convention, ik, joints, base, tool] = self.fields(entries, "", TOP_KEYS);
-        let name = self.required(root, "", &[("name", name), ("joints", joints)]);
+        let fields = self.fields(entries, "", TOP_KEYS);
+        let [name, convention, ik, joints, base, tool] = fields.found;
+        let required = [("name", name), ("joints", joints)];
+        let name = self.required(root, "", &required, &fields.suggested);
         let name = name.and_then(|entry| self.text(&entry.value, "name"));
         let convention = match convention {
             Some(entry) => self.choice(
@@ -218,9 +226,10 @@ impl Validator {
         &mut self,
         entries: &'n [Entry],
         parent: &str,
-        allowed: [&str; N],
-    ) -> [Option<&'n Entry>; N] {
+        allowed: [&'static str; N],
+    ) -> Fields<'n, N> {
         let mut found: [Option<&'n Entry>; N] = [None; N];
+        let mut suggested = Vec::new();
         for entry in entries {
             let Node::Scalar(Scalar { text, .. }) = &entry.key else {
                 if !matches!(entry.key, Node::Invalid { .. }) {
@@ -252,7 +261,10 @@ impl Validator {
                 },
                 None => {
                     let label = match closest(text, &allowed) {
-                        Some(suggestion) => format!("did you mean `{suggestion}`?"),
+                        Some(suggestion) => {
+                            suggested.push(suggestion);
+                            format!("did you mean `{suggestion}`?")
+                        }
                         None => "unknown key".into(),
                     };
                     let list: Vec<String> = allowed.iter().map(|key| format!("`{key}`")).collect();
@@ -271,20 +283,21 @@ impl Validator {
                 }
             }
         }
-        found
+        Fields { found, suggested }
     }
 
     /// Reports the required keys that are missing from a mapping, in one diagnostic, and passes
-    /// the first one through.
+    /// the first one through. A key that a misspelt one was taken for is not reported again.
     fn required<'n>(
         &mut self,
         mapping: &Node,
         parent: &str,
         keys: &[(&str, Option<&'n Entry>)],
+        suggested: &[&str],
     ) -> Option<&'n Entry> {
         let missing: Vec<String> = keys
             .iter()
-            .filter(|(_, e)| e.is_none())
+            .filter(|(key, entry)| entry.is_none() && !suggested.contains(key))
             .map(|(k, _)| format!("`{k}`"))
             .collect();
         if let Some((last, init)) = missing.split_last() {
@@ -552,13 +565,10 @@ impl Validator {
             }
             return None;
         };
-        let [alpha, a, d, theta, name, kind, limits, velocity] =
-            self.fields(entries, &parent, JOINT_KEYS);
-        self.required(
-            node,
-            &parent,
-            &[("alpha", alpha), ("a", a), ("d", d), ("theta", theta)],
-        );
+        let fields = self.fields(entries, &parent, JOINT_KEYS);
+        let [alpha, a, d, theta, name, kind, limits, velocity] = fields.found;
+        let required = [("alpha", alpha), ("a", a), ("d", d), ("theta", theta)];
+        self.required(node, &parent, &required, &fields.suggested);
         let name = match name {
             Some(entry) => self.text(&entry.value, &path(&parent, "name")),
             None => Some(format!("joint_{row}")),
@@ -609,9 +619,11 @@ impl Validator {
                 node: &e.value,
             })
         });
-        let kind =
+        let (place, valid) =
             self.joint_variable(row, &parent, theta.as_ref(), d.as_ref(), declared.flatten());
-        let limit_kind = kind
+        let kind = place.filter(|_| valid);
+        // The units of the limits follow where the variable is, else the declared type.
+        let limit_kind = place
             .or(declared.flatten().map(|(k, _)| k))
             .unwrap_or(JointKind::Revolute);
         let limits = match limits {
@@ -646,7 +658,8 @@ impl Validator {
     }
 
     /// Checks that `q<row>` appears exactly once, as `±q<row>`, in `theta` or `d`, agreeing with a
-    /// declared `type`, and returns the joint's kind.
+    /// declared `type`. Returns the kind that the variable's place gives, if it has exactly one
+    /// place, and whether everything about the variable is right.
     fn joint_variable(
         &mut self,
         row: usize,
@@ -654,7 +667,7 @@ impl Validator {
         theta: Option<&Term<'_>>,
         d: Option<&Term<'_>>,
         declared: Option<(JointKind, &Node)>,
-    ) -> Option<JointKind> {
+    ) -> (Option<JointKind>, bool) {
         let in_theta = theta.and_then(|t| t.value.variable.map(|v| (v, t.node)));
         let in_d = d.and_then(|t| t.value.variable.map(|v| (v, t.node)));
         let (kind, variable, node, field) = match (in_theta, in_d) {
@@ -664,22 +677,25 @@ impl Validator {
                 } else {
                     (theta_node, "theta")
                 };
-                let later_variable = if field == "d" { variable } else { in_theta?.0 };
+                let later_variable = match in_theta {
+                    Some((theta_variable, _)) if field == "theta" => theta_variable,
+                    _ => variable,
+                };
                 self.push(
                     at_variable(later, &later_variable, &path(parent, field), format!("joint {row} has its joint variable in both `theta` and `d`"))
                         .with_label("second occurrence")
                         .with_help(format!("a revolute joint has `q{row}` in `theta`, a prismatic one in `d`; the other is a constant")),
                 );
-                return None;
+                return (None, false);
             }
             (Some((variable, node)), None) => (JointKind::Revolute, variable, node, "theta"),
             (None, Some((variable, node))) => (JointKind::Prismatic, variable, node, "d"),
             (None, None) => {
                 // Both values parsed (or are missing and reported); say how to write the variable.
-                if theta.is_some() && d.is_some() {
+                if let (Some(theta), Some(d)) = (theta, d) {
                     let (field, node) = match declared {
-                        Some((JointKind::Prismatic, _)) => ("d", d?.node),
-                        _ => ("theta", theta?.node),
+                        Some((JointKind::Prismatic, _)) => ("d", d.node),
+                        _ => ("theta", theta.node),
                     };
                     self.push(
                         located(node, &path(parent, field), format!("joint {row} has no joint variable `q{row}`"))
@@ -689,7 +705,7 @@ impl Validator {
                             )),
                     );
                 }
-                return None;
+                return (None, false);
             }
         };
         let key = path(parent, field);
@@ -734,7 +750,7 @@ impl Validator {
                 valid = false;
             }
         }
-        valid.then_some(kind)
+        (Some(kind), valid)
     }
 
     fn limits(&mut self, node: &Node, key: &str, kind: JointKind) -> Option<Limits> {
@@ -857,12 +873,13 @@ impl Validator {
                 return None;
             }
         };
-        let found = self.fields(entries, parent, TRANSFORM_KEYS);
-        let given: Vec<(usize, &Entry)> = found
+        let found = self.fields(entries, parent, TRANSFORM_KEYS).found;
+        let mut given: Vec<(usize, &Entry)> = found
             .iter()
             .enumerate()
             .filter_map(|(i, e)| e.map(|e| (i, e)))
             .collect();
+        given.sort_by_key(|(_, entry)| entry.key.mark());
         match given.as_slice() {
             [] => {
                 if entries.is_empty() {

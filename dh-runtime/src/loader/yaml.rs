@@ -212,7 +212,12 @@ pub(crate) fn parse(source: &str) -> Tree {
             }
             Event::SequenceEnd | Event::MappingEnd => match stack.pop() {
                 Some(Open::Sequence(mark, items)) => Some(Node::Sequence { mark, items }),
-                Some(Open::Mapping(mark, entries, _)) => Some(Node::Mapping { mark, entries }),
+                Some(Open::Mapping(mark, entries, _)) => {
+                    // A block mapping's start event is placed after its first key; start at the key.
+                    let first_key = entries.first().map(|entry| entry.key.mark());
+                    let mark = first_key.map_or(mark, |key| key.min(mark));
+                    Some(Node::Mapping { mark, entries })
+                }
                 None => None,
             },
         };
