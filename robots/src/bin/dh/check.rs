@@ -1,0 +1,157 @@
+//! `dh check ROBOT`: the robot's kinematics held against the numeric chain of its own description.
+
+use std::process::ExitCode;
+
+use indicatif::{ProgressBar, ProgressStyle};
+use robots::registry::{self, ForwardCheck, InverseCheck, Robot};
+use serde_json::{json, Value};
+
+use crate::error::CliError;
+use crate::output;
+
+/// Samples per batch: the bar moves between batches, each batch drawn from its own seed.
+const BATCH: usize = 500;
+
+/// Runs the forward and inverse checks of `robot` over `samples` random joint vectors.
+pub fn run(robot: &str, samples: usize, seed: u64, json: bool) -> Result<ExitCode, CliError> {
+    let robot = registry::find(robot)?;
+    let robot = robot.as_ref();
+    let batches = samples.div_ceil(BATCH);
+    let total = if robot.has_inverse() { 2 } else { 1 } * samples;
+    let bar = ProgressBar::new(total as u64);
+    bar.set_style(
+        ProgressStyle::with_template("{msg:>8} {bar:40} {pos}/{len} samples {elapsed_precise}")
+            .unwrap_or_else(|_| ProgressStyle::default_bar()),
+    );
+    let batch_size = |b: usize| BATCH.min(samples - b * BATCH);
+    let batch_seed = |b: usize| seed.wrapping_mul(1_000_003).wrapping_add(b as u64);
+
+    bar.set_message("forward");
+    let mut forward: Option<ForwardCheck> = None;
+    for b in 0..batches {
+        let report = robot.check_forward(batch_size(b), batch_seed(b));
+        forward = Some(match forward {
+            Some(f) => f.merge(report),
+            None => report,
+        });
+        bar.inc(batch_size(b) as u64);
+    }
+    bar.set_message("inverse");
+    let mut inverse: Option<InverseCheck> = None;
+    if robot.has_inverse() {
+        for b in 0..batches {
+            let Some(report) = robot.check_inverse(batch_size(b), batch_seed(b)) else {
+                break;
+            };
+            inverse = Some(match inverse {
+                Some(i) => i.merge(report),
+                None => report,
+            });
+            bar.inc(batch_size(b) as u64);
+        }
+    }
+    bar.finish_and_clear();
+
+    if json {
+        output::print_json(&report_json(robot, forward.as_ref(), inverse.as_ref()));
+    } else {
+        print_text(robot, forward.as_ref(), inverse.as_ref());
+    }
+    let failed = inverse
+        .as_ref()
+        .is_some_and(|i| i.errors > 0 || i.outside_limits > 0);
+    if failed {
+        return Err(CliError::Failed(format!(
+            "`{}`: inverse kinematics failed on some reachable poses (see above)",
+            robot.name()
+        )));
+    }
+    Ok(ExitCode::SUCCESS)
+}
+
+fn print_text(robot: &dyn Robot, forward: Option<&ForwardCheck>, inverse: Option<&InverseCheck>) {
+    println!(
+        "{} ({}), {} kinematics against the numeric chain",
+        robot.description().name,
+        robot.name(),
+        robot.backend()
+    );
+    if let Some(f) = forward {
+        println!(
+            "forward: {} samples, worst error {} m, {} rad",
+            f.samples,
+            output::sci(f.worst_position),
+            output::sci(f.worst_orientation)
+        );
+    }
+    match inverse {
+        Some(i) => {
+            let checked = i.checked();
+            let found = checked - i.misses;
+            println!(
+                "inverse: {checked} round trips ({} skipped near the wrist singularity): source found \
+                 in {found} ({:.3}%), nearest returned it in {} ({:.3}%)",
+                i.skipped,
+                percent(found, checked),
+                checked - i.nearest_misses,
+                percent(checked - i.nearest_misses, checked)
+            );
+            println!(
+                "         {} solutions ({:.2} per pose), {} outside limits, {} errors; \
+                 worst error {} m, {} rad",
+                i.solutions,
+                i.solutions as f64 / checked.max(1) as f64,
+                i.outside_limits,
+                i.errors,
+                output::sci(i.worst_position),
+                output::sci(i.worst_orientation)
+            );
+            if let Some(q) = &i.first_miss {
+                println!("         first miss at q = {q:?}");
+            }
+            if let Some(e) = &i.first_error {
+                println!("         first error: {e}");
+            }
+        }
+        None => println!("inverse: none (the description says `ik: none`)"),
+    }
+}
+
+fn percent(part: usize, whole: usize) -> f64 {
+    if whole == 0 {
+        100.0
+    } else {
+        100.0 * part as f64 / whole as f64
+    }
+}
+
+fn report_json(
+    robot: &dyn Robot,
+    forward: Option<&ForwardCheck>,
+    inverse: Option<&InverseCheck>,
+) -> Value {
+    json!({
+        "robot": robot.name(),
+        "backend": robot.backend().to_string(),
+        "forward": forward.map(|f| json!({
+            "samples": f.samples,
+            "worst_position": f.worst_position,
+            "worst_orientation": f.worst_orientation,
+            "worst_q": f.worst_q,
+        })),
+        "inverse": inverse.map(|i| json!({
+            "samples": i.samples,
+            "skipped": i.skipped,
+            "checked": i.checked(),
+            "misses": i.misses,
+            "nearest_misses": i.nearest_misses,
+            "errors": i.errors,
+            "solutions": i.solutions,
+            "outside_limits": i.outside_limits,
+            "worst_position": i.worst_position,
+            "worst_orientation": i.worst_orientation,
+            "first_miss": i.first_miss,
+            "first_error": i.first_error.as_ref().map(|e| e.to_string()),
+        })),
+    })
+}

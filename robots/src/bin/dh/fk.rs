@@ -1,0 +1,31 @@
+//! `dh fk ROBOT Q1 … QN`: forward kinematics.
+
+use std::process::ExitCode;
+
+use robots::registry;
+use serde_json::json;
+
+use crate::error::CliError;
+use crate::output::{self, AngleUnit};
+
+/// Prints the tool pose of `robot` at `q` (revolute values in `unit`).
+pub fn run(robot: &str, q: &[f64], unit: AngleUnit, json: bool) -> Result<ExitCode, CliError> {
+    let robot = registry::find(robot)?;
+    let q = output::joints_from_unit(robot.as_ref(), q, unit);
+    let pose = robot.forward(&q)?;
+    if json {
+        output::print_json(&json!({
+            "robot": robot.name(),
+            "joints": q,
+            "pose": output::pose_json(&pose),
+        }));
+    } else {
+        println!(
+            "{} ({}), tool pose:",
+            robot.description().name,
+            robot.name()
+        );
+        print!("{}", output::pose_text(&pose, unit));
+    }
+    Ok(ExitCode::SUCCESS)
+}

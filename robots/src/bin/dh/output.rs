@@ -1,0 +1,152 @@
+//! Shared formatting: angle units, poses as text and JSON, pose errors.
+
+use dh_runtime::nalgebra::Isometry3;
+use dh_runtime::pose::to_rpy;
+use dh_runtime::JointKind;
+use robots::registry::Robot;
+use serde_json::{json, Value};
+
+/// The unit angles are read and printed in.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum AngleUnit {
+    /// Radians.
+    Radians,
+    /// Degrees.
+    Degrees,
+}
+
+impl AngleUnit {
+    /// `value` in this unit, converted to radians.
+    pub fn to_radians(self, value: f64) -> f64 {
+        match self {
+            AngleUnit::Radians => value,
+            AngleUnit::Degrees => value.to_radians(),
+        }
+    }
+
+    /// `radians` converted to this unit.
+    pub fn from_radians(self, radians: f64) -> f64 {
+        match self {
+            AngleUnit::Radians => radians,
+            AngleUnit::Degrees => radians.to_degrees(),
+        }
+    }
+
+    /// `rad` or `deg`.
+    pub fn label(self) -> &'static str {
+        match self {
+            AngleUnit::Radians => "rad",
+            AngleUnit::Degrees => "deg",
+        }
+    }
+}
+
+/// Joint values as given (revolute ones in `unit`), converted to radians and metres.
+pub fn joints_from_unit(robot: &dyn Robot, q: &[f64], unit: AngleUnit) -> Vec<f64> {
+    robot
+        .description()
+        .joints
+        .iter()
+        .zip(q)
+        .map(|(joint, &v)| match joint.kind {
+            JointKind::Revolute => unit.to_radians(v),
+            JointKind::Prismatic => v,
+        })
+        .chain(q.iter().skip(robot.dof()).copied())
+        .collect()
+}
+
+/// Joint values in radians and metres, revolute ones converted to `unit`.
+pub fn joints_to_unit(robot: &dyn Robot, q: &[f64], unit: AngleUnit) -> Vec<f64> {
+    robot
+        .description()
+        .joints
+        .iter()
+        .zip(q)
+        .map(|(joint, &v)| match joint.kind {
+            JointKind::Revolute => unit.from_radians(v),
+            JointKind::Prismatic => v,
+        })
+        .collect()
+}
+
+/// How far `actual` is from `wanted`: position (metres) and orientation (the angle of the rotation
+/// between them, radians).
+pub fn pose_error(actual: &Isometry3<f64>, wanted: &Isometry3<f64>) -> (f64, f64) {
+    let position = (actual.translation.vector - wanted.translation.vector).norm();
+    let orientation = actual.rotation.angle_to(&wanted.rotation);
+    (position, orientation)
+}
+
+/// The pose as text: position, quaternion (x y z w), roll/pitch/yaw and the 4×4 matrix.
+pub fn pose_text(pose: &Isometry3<f64>, unit: AngleUnit) -> String {
+    let p = pose.translation.vector;
+    let q = pose.rotation.coords; // x, y, z, w
+    let (roll, pitch, yaw) = to_rpy(&pose.rotation);
+    let m = pose.to_homogeneous();
+    let mut text = format!(
+        "position    x {:>10.6}  y {:>10.6}  z {:>10.6}  (m)\n\
+         quaternion  x {:>10.6}  y {:>10.6}  z {:>10.6}  w {:>10.6}\n\
+         rpy         roll {:>10.6}  pitch {:>10.6}  yaw {:>10.6}  ({})\n\
+         matrix\n",
+        p.x,
+        p.y,
+        p.z,
+        q.x,
+        q.y,
+        q.z,
+        q.w,
+        unit.from_radians(roll),
+        unit.from_radians(pitch),
+        unit.from_radians(yaw),
+        unit.label()
+    );
+    for row in 0..4 {
+        text.push_str("  ");
+        for col in 0..4 {
+            text.push_str(&format!(" {:>10.6}", clean(m[(row, col)])));
+        }
+        text.push('\n');
+    }
+    text
+}
+
+/// The pose as JSON: position, quaternion, roll/pitch/yaw (radians) and the row-major matrix.
+pub fn pose_json(pose: &Isometry3<f64>) -> Value {
+    let p = pose.translation.vector;
+    let q = pose.rotation.coords;
+    let (roll, pitch, yaw) = to_rpy(&pose.rotation);
+    let m = pose.to_homogeneous();
+    let matrix: Vec<Vec<f64>> = (0..4)
+        .map(|row| (0..4).map(|col| m[(row, col)]).collect())
+        .collect();
+    json!({
+        "position": { "x": p.x, "y": p.y, "z": p.z },
+        "quaternion": { "x": q.x, "y": q.y, "z": q.z, "w": q.w },
+        "rpy": { "roll": roll, "pitch": pitch, "yaw": yaw },
+        "matrix": matrix,
+    })
+}
+
+/// Prints `value` as pretty JSON.
+pub fn print_json(value: &Value) {
+    // Serialising a `Value` cannot fail.
+    println!(
+        "{}",
+        serde_json::to_string_pretty(value).unwrap_or_default()
+    );
+}
+
+/// `-0.000000` is noise: print it as `0`.
+pub fn clean(v: f64) -> f64 {
+    if v.abs() < 5e-13 {
+        0.0
+    } else {
+        v
+    }
+}
+
+/// Scientific notation for small errors, like `3.1e-15`.
+pub fn sci(v: f64) -> String {
+    format!("{v:.1e}")
+}

@@ -1,0 +1,117 @@
+//! `dh solve ROBOT POSES.csv`: the IK-service job over a file, pose after pose, each solution the one
+//! nearest to the previous.
+
+use std::fmt::Write as _;
+use std::path::Path;
+use std::process::ExitCode;
+use std::time::Instant;
+
+use dh_runtime::pose::from_position_quaternion;
+use indicatif::{ProgressBar, ProgressStyle};
+use robots::registry;
+
+use crate::error::CliError;
+use crate::output;
+use crate::poses;
+
+/// Files with at least this many poses get a progress bar (on a terminal).
+const PROGRESS_THRESHOLD: usize = 1_000;
+
+/// Solves every pose of `poses`; writes one CSV row per pose line to `out` (or standard output).
+///
+/// Malformed and unsolvable lines are reported on standard error with their line number, and the
+/// run goes on; the exit code is non-zero if any line failed.
+pub fn run(robot: &str, poses: &Path, out: Option<&Path>) -> Result<ExitCode, CliError> {
+    let robot = registry::find(robot)?;
+    let text = std::fs::read_to_string(poses).map_err(|e| CliError::io(poses, e))?;
+    let lines = poses::parse(&text);
+
+    let bar = if lines.len() >= PROGRESS_THRESHOLD {
+        let bar = ProgressBar::new(lines.len() as u64);
+        bar.set_style(
+            ProgressStyle::with_template("{bar:40} {pos}/{len} poses {elapsed_precise}")
+                .unwrap_or_else(|_| ProgressStyle::default_bar()),
+        );
+        bar
+    } else {
+        ProgressBar::hidden()
+    };
+
+    let mut csv = String::from("line");
+    for name in robot.joint_names() {
+        csv.push(',');
+        csv.push_str(name);
+    }
+    csv.push_str(",error\n");
+
+    let mut current = vec![0.0; robot.dof()];
+    let mut solution = vec![0.0; robot.dof()];
+    let (mut solved, mut failed) = (0usize, 0usize);
+    let (mut worst_position, mut worst_orientation) = (0.0f64, 0.0f64);
+    let mut solve_time = std::time::Duration::ZERO;
+    for (number, values) in &lines {
+        bar.inc(1);
+        let result = values
+            .as_ref()
+            .map_err(|e| e.to_string())
+            .and_then(|v| {
+                from_position_quaternion(v[0], v[1], v[2], v[3], v[4], v[5], v[6])
+                    .map_err(|e| e.to_string())
+            })
+            .and_then(|pose| {
+                let start = Instant::now();
+                let result = robot.inverse_nearest(&pose, &current, &mut solution);
+                solve_time += start.elapsed();
+                result.map_err(|e| e.to_string())?;
+                let reached = robot.forward(&solution).map_err(|e| e.to_string())?;
+                Ok(output::pose_error(&reached, &pose))
+            });
+        let _ = write!(csv, "{number}");
+        match result {
+            Ok((position, orientation)) => {
+                solved += 1;
+                worst_position = worst_position.max(position);
+                worst_orientation = worst_orientation.max(orientation);
+                current.copy_from_slice(&solution);
+                for v in &solution {
+                    let _ = write!(csv, ",{v}");
+                }
+                csv.push_str(",\n");
+            }
+            Err(message) => {
+                failed += 1;
+                bar.suspend(|| eprintln!("{}:{number}: {message}", poses.display()));
+                csv.push_str(&",".repeat(robot.dof()));
+                let _ = writeln!(csv, ",\"{}\"", message.replace('"', "'"));
+            }
+        }
+    }
+    bar.finish_and_clear();
+
+    match out {
+        Some(path) => std::fs::write(path, &csv).map_err(|e| CliError::io(path, e))?,
+        None => print!("{csv}"),
+    }
+    let per_pose = if solved + failed > 0 {
+        solve_time.as_secs_f64() * 1e6 / (solved + failed) as f64
+    } else {
+        0.0
+    };
+    eprintln!(
+        "{}: {solved} of {} poses solved, {failed} failed; worst FK error {} m, {} rad; \
+         {per_pose:.2} µs per pose{}",
+        robot.name(),
+        lines.len(),
+        output::sci(worst_position),
+        output::sci(worst_orientation),
+        out.map(|p| format!("; joints written to {}", p.display()))
+            .unwrap_or_default()
+    );
+    if failed > 0 {
+        return Err(CliError::Failed(format!(
+            "{failed} of {} lines failed (see above)",
+            lines.len()
+        )));
+    }
+    Ok(ExitCode::SUCCESS)
+}
