@@ -1,9 +1,17 @@
-//! The pipeline: attribute → description → symbolic model → code.
-// PLACEHOLDER: being written (issue 3).
+//! The pipeline: attribute → description → symbolic model → self-check → code.
+
+use std::path::Path;
 
 use proc_macro2::TokenStream;
+use quote::quote;
 
-use crate::{attr, fallback, ik, input};
+use crate::symbolic::model::Model;
+use crate::symbolic::plan::Plan;
+use crate::{attr, codegen, fallback, ik, input, self_check};
+
+/// Environment variable naming a directory: when set, each derive writes its generated code there as
+/// `<struct name in snake case>.rs` (the same text as `GENERATED_SOURCE`).
+pub const DUMP_DIR: &str = "DH_MACRO_DUMP";
 
 /// Expands `#[derive(Kinematics)]` on `input`; errors become `compile_error!` plus stubs.
 pub fn derive(input: &syn::DeriveInput) -> TokenStream {
@@ -13,7 +21,72 @@ pub fn derive(input: &syn::DeriveInput) -> TokenStream {
 fn try_derive(input: &syn::DeriveInput) -> Result<TokenStream, syn::Error> {
     let attr = attr::parse(input)?;
     let loaded = input::load(&attr)?;
-    let inverse = ik::emit(&loaded.description, &input.ident)
-        .map_err(|message| syn::Error::new(attr.file.span(), message))?;
-    Ok(inverse)
+    let on_file = |message: String| syn::Error::new(attr.file.span(), message);
+    let description = &loaded.description;
+    let ident = &input.ident;
+
+    let model = Model::new(description);
+    let plan = Plan::new(&model);
+    self_check::run(description, &model, &plan).map_err(on_file)?;
+    let forward = codegen::forward(description, &model, &plan, ident, &attr.file.value());
+    let inverse = ik::emit(description, ident).map_err(on_file)?;
+
+    let code = forward.code;
+    let executable = quote! {
+        #code
+        #inverse
+    };
+    let source = codegen::readable_source(&executable).map_err(on_file)?;
+    if let Some(dir) = std::env::var_os(DUMP_DIR) {
+        dump(Path::new(&dir), ident, &source).map_err(on_file)?;
+    }
+    let source_const = codegen::source_const(ident, &source);
+    let reference = forward.reference;
+    let path = loaded.path.to_string_lossy().into_owned();
+    Ok(quote! {
+        // Editing the YAML file rebuilds the crate.
+        const _: &str = ::core::include_str!(#path);
+        #executable
+        #reference
+        #source_const
+    })
+}
+
+fn dump(dir: &Path, ident: &syn::Ident, source: &str) -> Result<(), String> {
+    let file = dir.join(format!("{}.rs", snake_case(&ident.to_string())));
+    std::fs::create_dir_all(dir)
+        .and_then(|()| std::fs::write(&file, source))
+        .map_err(|e| {
+            format!(
+                "{DUMP_DIR} is set, but writing `{}` failed: {e}",
+                file.display()
+            )
+        })
+}
+
+/// `Kr210` → `kr210`, `AbbIrb2400` → `abb_irb2400`.
+fn snake_case(name: &str) -> String {
+    let mut out = String::new();
+    for (i, c) in name.chars().enumerate() {
+        if c.is_uppercase() {
+            if i > 0 {
+                out.push('_');
+            }
+            out.extend(c.to_lowercase());
+        } else {
+            out.push(c);
+        }
+    }
+    out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn struct_names_become_file_names() {
+        assert_eq!(snake_case("Kr210"), "kr210");
+        assert_eq!(snake_case("AbbIrb2400"), "abb_irb2400");
+    }
 }

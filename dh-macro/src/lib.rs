@@ -5,10 +5,12 @@
 //! unit tests can call it.
 
 mod attr;
+mod codegen;
 mod expand;
 mod fallback;
 mod ik;
 mod input;
+mod self_check;
 mod symbolic;
 #[cfg(test)]
 mod test_robots;

@@ -22,6 +22,7 @@ pub struct Angle {
 
 impl Angle {
     /// The angle `q_joint`.
+    #[cfg(test)]
     pub fn joint(joint: usize) -> Self {
         Angle {
             terms: vec![(joint, 1)],

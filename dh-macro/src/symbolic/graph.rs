@@ -192,6 +192,15 @@ impl Graph {
             }
             (_, Node::Neg(y)) => self.sub(a, y),
             (Node::Neg(x), _) => self.sub(b, x),
+            // `x + (−c)` reads and emits as `x − c`
+            (_, Node::Const(y)) if f64::from_bits(y) < 0.0 => {
+                let c = self.constant(-f64::from_bits(y));
+                self.sub(a, c)
+            }
+            (Node::Const(x), _) if f64::from_bits(x) < 0.0 => {
+                let c = self.constant(-f64::from_bits(x));
+                self.sub(b, c)
+            }
             _ => {
                 let (x, y) = if a <= b { (a, b) } else { (b, a) };
                 self.intern(Node::Add(x, y))
@@ -210,6 +219,15 @@ impl Graph {
             (_, Node::Neg(y)) => self.add(a, y),
             (Node::Neg(x), _) => {
                 let s = self.add(x, b);
+                self.neg(s)
+            }
+            (_, Node::Const(y)) if f64::from_bits(y) < 0.0 => {
+                let c = self.constant(-f64::from_bits(y));
+                self.add(a, c)
+            }
+            (Node::Const(x), _) if f64::from_bits(x) < 0.0 => {
+                let c = self.constant(-f64::from_bits(x));
+                let s = self.add(c, b);
                 self.neg(s)
             }
             _ if a == b => self.constant(0.0),

@@ -8,6 +8,19 @@ use dh_runtime::{Convention, Description, Elementary, JointKind};
 use super::angle::shift;
 use super::matrix::Transform;
 
+/// What a shown transform equals numerically, for the self-check.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Reference {
+    /// DH row `i`.
+    Link(usize),
+    /// The product of DH rows `0..k` (no base).
+    Frame(usize),
+    /// Base, every row, tool.
+    Full,
+    /// A product of fixed elementary transforms.
+    Fixed(Vec<Elementary>),
+}
+
 /// A named, simplified transform, as shown in the documentation.
 #[derive(Debug, Clone)]
 pub struct Named {
@@ -15,6 +28,8 @@ pub struct Named {
     pub name: String,
     /// The matrix.
     pub transform: Transform,
+    /// What it must equal.
+    pub reference: Reference,
 }
 
 /// The symbolic model of one robot.
@@ -67,14 +82,6 @@ impl Model {
             shown,
         }
     }
-
-    /// The group containing joint `joint`.
-    pub fn group_of(&self, joint: usize) -> usize {
-        self.groups
-            .iter()
-            .position(|r| r.contains(&joint))
-            .expect("groups cover every joint")
-    }
 }
 
 /// The product of `links` with sum angles merged.
@@ -123,12 +130,14 @@ fn shown_transforms(
         shown.push(Named {
             name: "T_base_0".into(),
             transform: base.clone(),
+            reference: Reference::Fixed(description.base.to_vec()),
         });
     }
     for (i, link) in links.iter().enumerate() {
         shown.push(Named {
             name: format!("T_{}_{}", i, i + 1),
             transform: link.clone(),
+            reference: Reference::Link(i),
         });
     }
     // The tool list up to its last translation is the DH gripper row (`T_6_G`); the rotations after it
@@ -143,6 +152,7 @@ fn shown_transforms(
         shown.push(Named {
             name: format!("T_{dof}_G"),
             transform: Transform::compose(gripper),
+            reference: Reference::Fixed(gripper.to_vec()),
         });
     }
     if !correction.is_empty() {
@@ -154,12 +164,14 @@ fn shown_transforms(
         shown.push(Named {
             name: format!("T_{from}_tool"),
             transform: Transform::compose(correction),
+            reference: Reference::Fixed(correction.to_vec()),
         });
     }
     for end in 2..=dof {
         shown.push(Named {
             name: format!("T_0_{end}"),
             transform: product(&links[..end]),
+            reference: Reference::Frame(end),
         });
     }
     let start = if description.base.is_empty() {
@@ -183,6 +195,7 @@ fn shown_transforms(
         shown.push(Named {
             name: format!("T_{start}_{end}"),
             transform: full,
+            reference: Reference::Full,
         });
     }
     shown

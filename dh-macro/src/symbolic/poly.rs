@@ -154,11 +154,13 @@ impl Poly {
     }
 
     /// Whether the polynomial is identically zero.
+    #[cfg(test)]
     pub fn is_zero(&self) -> bool {
         self.terms.is_empty()
     }
 
     /// The value if the polynomial is a constant.
+    #[cfg(test)]
     pub fn as_constant(&self) -> Option<f64> {
         match self.terms.len() {
             0 => Some(0.0),

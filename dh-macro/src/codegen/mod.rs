@@ -1,0 +1,221 @@
+//! Emission of the forward-kinematics items: the `ForwardKinematics` impl, the inherent functions and
+//! constants, their documentation, and the readable source of all generated code.
+
+mod description;
+mod docs;
+mod straight_line;
+
+use dh_runtime::Description;
+use proc_macro2::{Literal, TokenStream};
+use quote::quote;
+
+use crate::symbolic::model::Model;
+use crate::symbolic::plan::{Plan, Program};
+use crate::symbolic::render::{latex_document, text_document};
+
+/// What the forward-kinematics part of a derive emits.
+pub struct Forward {
+    /// The executable items: trait impl, functions, small constants.
+    pub code: TokenStream,
+    /// The reference constants: `DESCRIPTION`, `SYMBOLIC_TEXT`, `SYMBOLIC_LATEX` (an inherent impl
+    /// block; `GENERATED_SOURCE` is added by [`source_const`]).
+    pub reference: TokenStream,
+}
+
+const ALLOWED_LINTS: &str =
+    "clippy::approx_constant, clippy::excessive_precision, clippy::unreadable_literal, \
+     clippy::too_many_lines, clippy::many_single_char_names, clippy::similar_names";
+
+fn allow() -> TokenStream {
+    let lints: TokenStream = ALLOWED_LINTS.parse().expect("lint list is valid tokens");
+    quote! { #[allow(#lints)] }
+}
+
+/// The forward-kinematics items of `ident`.
+pub fn forward(
+    description: &Description,
+    model: &Model,
+    plan: &Plan,
+    ident: &syn::Ident,
+    file: &str,
+) -> Forward {
+    let n = Literal::usize_unsuffixed(model.dof);
+    let frame_count = Literal::usize_unsuffixed(model.dof + 2);
+    let counts = plan.forward.counts();
+    let allow = allow();
+
+    let names = description.joints.iter().map(|j| j.name.as_ref());
+    let limits = description.joints.iter().map(|j| match &j.limits {
+        Some(l) => {
+            let l = description::limits(l);
+            quote! { ::core::option::Option::Some(#l) }
+        }
+        None => quote! { ::core::option::Option::None },
+    });
+    let [sin_cos, multiplications, additions] =
+        [counts.sin_cos, counts.multiplications, counts.additions];
+
+    let forward_body = pose_body(&plan.forward, |entries| {
+        let [r00, r01, r02, px, r10, r11, r12, py, r20, r21, r22, pz] = &entries[0];
+        quote! {
+            (
+                ::dh_runtime::nalgebra::Matrix3::new(#r00, #r01, #r02, #r10, #r11, #r12, #r20, #r21, #r22),
+                ::dh_runtime::nalgebra::Vector3::new(#px, #py, #pz),
+            )
+        }
+    });
+    let isometries = |entries: &[[TokenStream; 12]]| {
+        let items = entries.iter().map(|e| {
+            let [r00, r01, r02, px, r10, r11, r12, py, r20, r21, r22, pz] = e;
+            quote! {
+                Self::isometry(
+                    ::dh_runtime::nalgebra::Matrix3::new(#r00, #r01, #r02, #r10, #r11, #r12, #r20, #r21, #r22),
+                    ::dh_runtime::nalgebra::Vector3::new(#px, #py, #pz),
+                )
+            }
+        });
+        quote! { [#(#items),*] }
+    };
+    let frames_body = pose_body(&plan.frames, isometries);
+    let links_body = pose_body(&plan.links, isometries);
+
+    let full = model.shown.last().expect("at least one shown transform");
+    let overview = docs::overview(&description.name, file, &counts);
+    let links_doc = docs::link_transforms(&model.shown);
+    let frames_doc = docs::frames_doc(&model.shown, model.dof);
+    let parts_doc = docs::forward_parts(full);
+    let names_doc = "The joint names, base to tip.";
+    let limits_doc =
+        "The joint limits (radians or metres), base to tip; `None` where the file gives none.";
+
+    let code = quote! {
+        #allow
+        impl ::dh_runtime::ForwardKinematics<#n> for #ident {
+            #[inline]
+            fn forward(&self, q: &[f64; #n]) -> ::dh_runtime::nalgebra::Isometry3<f64> {
+                let (rotation, translation) = Self::forward_parts(q);
+                Self::isometry(rotation, translation)
+            }
+        }
+
+        #[doc = #overview]
+        #allow
+        impl #ident {
+            /// The number of joints.
+            pub const DOF: usize = #n;
+            #[doc = #names_doc]
+            pub const JOINT_NAMES: [&'static str; #n] = [#(#names),*];
+            #[doc = #limits_doc]
+            pub const LIMITS: [::core::option::Option<::dh_runtime::Limits>; #n] = [#(#limits),*];
+            /// What one evaluation of the tool pose costs, as emitted.
+            pub const OP_COUNTS: ::dh_runtime::OpCounts = ::dh_runtime::OpCounts {
+                sin_cos: #sin_cos,
+                multiplications: #multiplications,
+                additions: #additions,
+            };
+
+            #[doc = #parts_doc]
+            #[inline]
+            pub fn forward_parts(
+                q: &[f64; #n],
+            ) -> (::dh_runtime::nalgebra::Matrix3<f64>, ::dh_runtime::nalgebra::Vector3<f64>) {
+                #forward_body
+            }
+
+            #[doc = #frames_doc]
+            pub fn frames(q: &[f64; #n]) -> [::dh_runtime::nalgebra::Isometry3<f64>; #frame_count] {
+                #frames_body
+            }
+
+            #[doc = #links_doc]
+            pub fn link_transforms(q: &[f64; #n]) -> [::dh_runtime::nalgebra::Isometry3<f64>; #n] {
+                #links_body
+            }
+
+            /// A rotation matrix that is orthonormal to rounding, and a translation, as an isometry.
+            #[inline]
+            fn isometry(
+                rotation: ::dh_runtime::nalgebra::Matrix3<f64>,
+                translation: ::dh_runtime::nalgebra::Vector3<f64>,
+            ) -> ::dh_runtime::nalgebra::Isometry3<f64> {
+                ::dh_runtime::nalgebra::Isometry3::from_parts(
+                    ::dh_runtime::nalgebra::Translation3::from(translation),
+                    ::dh_runtime::nalgebra::UnitQuaternion::from_rotation_matrix(
+                        &::dh_runtime::nalgebra::Rotation3::from_matrix_unchecked(rotation),
+                    ),
+                )
+            }
+        }
+    };
+
+    let description_tokens = description::tokens(description);
+    let text = text_document(&model.shown);
+    let latex = latex_document(&model.shown);
+    let description_doc = "The description the code was generated from, as a constant: \
+         `dh_runtime::Chain::new(&Self::DESCRIPTION)` is the numeric reference to check it against.";
+    let text_doc = format!(
+        "The simplified symbolic matrices, as plain text: each link, the frames and the full chain.\n\n```text\n{text}```"
+    );
+    let latex_doc = "The same matrices as LaTeX (an `aligned` environment of `bmatrix`es).";
+    let reference = quote! {
+        #allow
+        impl #ident {
+            #[doc = #description_doc]
+            pub const DESCRIPTION: ::dh_runtime::Description = #description_tokens;
+            #[doc = #text_doc]
+            pub const SYMBOLIC_TEXT: &'static str = #text;
+            #[doc = #latex_doc]
+            pub const SYMBOLIC_LATEX: &'static str = #latex;
+        }
+    };
+    Forward { code, reference }
+}
+
+/// A function body: the straight-line statements, then `finish` applied to the output entries.
+fn pose_body(
+    program: &Program,
+    finish: impl Fn(&[[TokenStream; 12]]) -> TokenStream,
+) -> TokenStream {
+    let body = straight_line::body(program);
+    let statements = body.statements;
+    let result = finish(&body.entries);
+    quote! {
+        #statements
+        #result
+    }
+}
+
+/// The generated items as readable Rust, doc comments left out (`GENERATED_SOURCE`).
+pub fn readable_source(items: &TokenStream) -> Result<String, String> {
+    let mut file: syn::File = syn::parse2(items.clone()).map_err(|e| {
+        format!("dh-macro generated code that does not parse ({e}); please report this")
+    })?;
+    let is_doc = |a: &syn::Attribute| a.path().is_ident("doc");
+    for item in &mut file.items {
+        if let syn::Item::Impl(block) = item {
+            block.attrs.retain(|a| !is_doc(a));
+            for inner in &mut block.items {
+                match inner {
+                    syn::ImplItem::Const(c) => c.attrs.retain(|a| !is_doc(a)),
+                    syn::ImplItem::Fn(f) => f.attrs.retain(|a| !is_doc(a)),
+                    _ => {}
+                }
+            }
+        }
+    }
+    Ok(prettyplease::unparse(&file))
+}
+
+/// `impl Ident { pub const GENERATED_SOURCE: &str = "..."; }`.
+pub fn source_const(ident: &syn::Ident, source: &str) -> TokenStream {
+    let literal = Literal::string(source);
+    let doc =
+        "The generated code (forward and inverse kinematics) as readable Rust, doc comments left \
+               out; `dh show <robot> --rust` prints it.";
+    quote! {
+        impl #ident {
+            #[doc = #doc]
+            pub const GENERATED_SOURCE: &'static str = #literal;
+        }
+    }
+}
