@@ -9,7 +9,7 @@ use std::fmt;
 
 use nalgebra::{Isometry3, Vector3};
 
-use super::angles::max_equivalents;
+use super::angles::{equivalents, max_equivalents, MAX_EQUIVALENTS};
 use super::spherical_wrist::SphericalWristArm;
 use crate::chain::{compose, dh_transform};
 use crate::{Chain, Convention, Description, JointKind, Solutions};
@@ -209,21 +209,8 @@ pub fn analyse(description: &Description) -> Result<SphericalWristArm, NotClosed
         ));
     }
 
-    // Solution count: 2 shoulder × 2 elbow × 2 wrist branches, times the 2π-equivalents.
     let limits: [Option<(f64, f64)>; 6] =
         std::array::from_fn(|i| description.joints[i].limits.map(|l| (l.lower, l.upper)));
-    let per_joint: [usize; 6] =
-        std::array::from_fn(|i| limits[i].map_or(1, |(lo, hi)| max_equivalents(lo, hi)));
-    let most = 8 * per_joint.iter().product::<usize>();
-    if most > Solutions::<6>::CAPACITY {
-        return Err(NotClosedForm {
-            reason: format!(
-                "the joint limits allow up to {most} solutions per pose (2π-equivalents per joint: {per_joint:?}), \
-                 more than `Solutions` holds ({}); narrow the limits of the multi-turn joints",
-                Solutions::<6>::CAPACITY
-            ),
-        });
-    }
 
     let zero = Chain::new(description)
         .end_pose(&[0.0; 6])
@@ -249,6 +236,25 @@ pub fn analyse(description: &Description) -> Result<SphericalWristArm, NotClosed
     let (u2, v2) = (forearm.norm_squared(), upper_arm.norm_squared());
     let (u, v) = (u2.sqrt(), v2.sqrt());
     let dot56 = w5.dot(&w6);
+    let shoulder_dot = a1.direction.dot(&a2.direction);
+    let shoulder_height = a2.direction.dot(&(wrist_centre_zero - a1.point));
+    let half_turn_flip =
+        w4.dot(&w5).abs() < STRUCTURE_TOLERANCE && w4.cross(&w6).norm() < STRUCTURE_TOLERANCE;
+
+    // The two shoulder solutions are φ ± π/2, half a turn apart, when D of subproblem 4 is 0.
+    let shoulder_half_turn =
+        shoulder_dot.abs() < STRUCTURE_TOLERANCE && shoulder_height.abs() < STRUCTURE_TOLERANCE;
+    let most = most_solutions(&limits, shoulder_half_turn, half_turn_flip);
+    if most > Solutions::<6>::CAPACITY {
+        return Err(NotClosedForm {
+            reason: format!(
+                "the joint limits allow up to {most} solutions per pose (branches times the \
+                 2π-equivalents of the multi-turn joints), more than `Solutions` holds ({}); narrow \
+                 the limits of the multi-turn joints",
+                Solutions::<6>::CAPACITY
+            ),
+        });
+    }
     Ok(SphericalWristArm {
         names: std::array::from_fn(|i| Cow::Owned(description.joints[i].name.to_string())),
         limits,
@@ -257,8 +263,8 @@ pub fn analyse(description: &Description) -> Result<SphericalWristArm, NotClosed
         wrist_centre_zero: array(wrist_centre_zero),
         wrist_centre_in_tool: array(wrist_centre_in_tool),
         shoulder_cross: array(snap(a1.direction.cross(&a2.direction))),
-        shoulder_dot: a1.direction.dot(&a2.direction),
-        shoulder_height: a2.direction.dot(&(wrist_centre_zero - a1.point)),
+        shoulder_dot,
+        shoulder_height,
         elbow_forearm: array(forearm),
         elbow_forearm_turned: array(forearm_turned),
         elbow_upper_arm: array(upper_arm),
@@ -277,7 +283,89 @@ pub fn analyse(description: &Description) -> Result<SphericalWristArm, NotClosed
         wrist_reference_turned: array(snap(w6.cross(&reference))),
         tool_axis6: array(snap(zero_rotation.transpose() * w6)),
         tool_reference: array(snap(zero_rotation.transpose() * reference)),
-        half_turn_flip: w4.dot(&w5).abs() < STRUCTURE_TOLERANCE
-            && w4.cross(&w6).norm() < STRUCTURE_TOLERANCE,
+        half_turn_flip,
     })
+}
+
+/// How many 2π-equivalents of `x` the solver enumerates within `limits`.
+fn count_at(x: f64, limits: Option<(f64, f64)>) -> usize {
+    equivalents(x, limits, &mut [0.0; MAX_EQUIVALENTS])
+}
+
+/// Angles at which the equivalent counts of `x` and `x + π` can change, and one angle inside every
+/// stretch between them: the count is piecewise constant, so its maximum is attained at one of these.
+fn phase_candidates(limits: Option<(f64, f64)>) -> Vec<f64> {
+    use std::f64::consts::{PI, TAU};
+    let Some((lower, upper)) = limits else {
+        return vec![0.0];
+    };
+    let tol = super::angles::LIMIT_TOLERANCE;
+    let mut breaks: Vec<f64> = [lower - tol, upper + tol, lower - tol - PI, upper + tol - PI]
+        .iter()
+        .map(|b| b.rem_euclid(TAU))
+        .collect();
+    breaks.sort_by(f64::total_cmp);
+    let mut candidates = breaks.clone();
+    for (i, b) in breaks.iter().enumerate() {
+        let next = breaks.get(i + 1).copied().unwrap_or(breaks[0] + TAU);
+        candidates.push(0.5 * (b + next));
+    }
+    candidates
+}
+
+/// The most solutions one pose can have within `limits`: 2 shoulder × 2 elbow × 2 wrist branches,
+/// each with the product of its joints' 2π-equivalents. Branch pairs half a turn apart (the
+/// shoulder pair when `shoulder_half_turn`, joints 4 and 6 of the wrist flip when `half_turn_flip`)
+/// are counted together, which is exact for them and much tighter than 8 × the worst case.
+fn most_solutions(
+    limits: &[Option<(f64, f64)>; 6],
+    shoulder_half_turn: bool,
+    half_turn_flip: bool,
+) -> usize {
+    use std::f64::consts::PI;
+    let worst = |j: usize| limits[j].map_or(1, |(lo, hi)| max_equivalents(lo, hi));
+    let shoulder = if shoulder_half_turn {
+        phase_candidates(limits[0])
+            .iter()
+            .map(|&x| count_at(x, limits[0]) + count_at(x + PI, limits[0]))
+            .max()
+            .unwrap_or(0)
+    } else {
+        2 * worst(0)
+    };
+    let wrist = if half_turn_flip {
+        let (xs, ys) = (phase_candidates(limits[3]), phase_candidates(limits[5]));
+        xs.iter()
+            .flat_map(|&x| ys.iter().map(move |&y| (x, y)))
+            .map(|(x, y)| {
+                count_at(x, limits[3]) * count_at(y, limits[5])
+                    + count_at(x + PI, limits[3]) * count_at(y + PI, limits[5])
+            })
+            .max()
+            .unwrap_or(0)
+    } else {
+        2 * worst(3) * worst(5)
+    };
+    shoulder * 2 * worst(1) * worst(2) * worst(4) * wrist
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn kr210_limits_allow_48_solutions() {
+        let d = |deg: f64| deg.to_radians();
+        let limits = [
+            Some((d(-185.0), d(185.0))),
+            Some((d(-45.0), d(85.0))),
+            Some((d(-210.0), d(65.0))),
+            Some((d(-350.0), d(350.0))),
+            Some((d(-125.0), d(125.0))),
+            Some((d(-350.0), d(350.0))),
+        ];
+        // Shoulder: 2 + 1 (only one of q1, q1 + π can lie within 5° of ±180°); wrist: 2·2 + 2·2.
+        assert_eq!(most_solutions(&limits, true, true), 3 * 2 * 8);
+        assert_eq!(most_solutions(&limits, false, false), 2 * 2 * 2 * 2 * 2 * 2);
+    }
 }

@@ -1,0 +1,186 @@
+//! Shared by the `inverse_*` tests: loading robots, sampling joints, measuring poses, and a
+//! closed-form solver driven by the runtime (the same solver the macro emits, with the geometry
+//! computed at run time and forward kinematics from the numeric chain).
+
+#![allow(dead_code)]
+
+use dh_runtime::ik::{analyse, SphericalWristArm};
+use dh_runtime::nalgebra::Isometry3;
+use dh_runtime::rng::SplitMix64;
+use dh_runtime::{
+    Description, FixedChain, ForwardKinematics, IkError, InverseKinematics, Solutions,
+};
+
+/// The description of `robots/<file>`.
+pub fn load(file: &str) -> Description {
+    let path = format!("{}/../robots/{file}", env!("CARGO_MANIFEST_DIR"));
+    Description::from_file(&path).unwrap_or_else(|e| panic!("{path}: {e}"))
+}
+
+/// The closed-form solver on the numeric chain of a description.
+pub struct RuntimeArm {
+    /// The solver's geometry.
+    pub arm: SphericalWristArm,
+    /// The reference chain (forward kinematics).
+    pub chain: FixedChain<6>,
+}
+
+impl RuntimeArm {
+    /// Analyses `description`; panics if it is outside the closed-form class.
+    pub fn new(description: &Description) -> Self {
+        RuntimeArm {
+            arm: analyse(description).unwrap_or_else(|e| panic!("{}: {e}", description.name)),
+            chain: FixedChain::from_description(description).expect("six joints"),
+        }
+    }
+}
+
+impl ForwardKinematics<6> for RuntimeArm {
+    fn forward(&self, q: &[f64; 6]) -> Isometry3<f64> {
+        self.chain.forward(q)
+    }
+}
+
+impl InverseKinematics<6> for RuntimeArm {
+    fn inverse(&self, pose: &Isometry3<f64>) -> Result<Solutions<6>, IkError> {
+        self.arm.solve(pose, &[0.0; 6], |q| self.chain.forward(q))
+    }
+
+    fn inverse_nearest(
+        &self,
+        pose: &Isometry3<f64>,
+        current: &[f64; 6],
+    ) -> Result<[f64; 6], IkError> {
+        self.arm
+            .solve_nearest(pose, current, &[1.0; 6], |q| self.chain.forward(q))
+    }
+}
+
+/// Uniform joint values within the limits (every robot used here has limits on every joint).
+pub fn random_joints(description: &Description, rng: &mut SplitMix64) -> [f64; 6] {
+    std::array::from_fn(|i| {
+        let limits = description.joints[i].limits.expect("joint limits");
+        rng.uniform(limits.lower, limits.upper)
+    })
+}
+
+/// Position error (m) and orientation error (rad) between two poses.
+pub fn pose_error(a: &Isometry3<f64>, b: &Isometry3<f64>) -> (f64, f64) {
+    dh_runtime::pose::pose_error(a, b)
+}
+
+/// Whether every joint of `q` lies within the description's limits (no tolerance).
+pub fn within_limits(description: &Description, q: &[f64; 6]) -> bool {
+    q.iter()
+        .zip(description.joints.iter())
+        .all(|(value, joint)| {
+            joint
+                .limits
+                .is_none_or(|l| l.lower <= *value && *value <= l.upper)
+        })
+}
+
+/// Euclidean joint distance.
+pub fn euclidean(a: &[f64; 6], b: &[f64; 6]) -> f64 {
+    a.iter()
+        .zip(b)
+        .map(|(x, y)| (x - y) * (x - y))
+        .sum::<f64>()
+        .sqrt()
+}
+
+/// Largest joint difference.
+pub fn joint_distance(a: &[f64; 6], b: &[f64; 6]) -> f64 {
+    a.iter()
+        .zip(b)
+        .map(|(x, y)| (x - y).abs())
+        .fold(0.0, f64::max)
+}
+
+/// The checks of the round trip, over `samples` random joint vectors within the limits (skipping
+/// |sin q5| < 1e-6): `inverse` contains the source within 1e-9 rad, every solution reproduces the
+/// pose within 1e-12 m and 1e-12 rad and lies within the limits, and `inverse_nearest` from a seed
+/// within ±0.05 rad of the source returns the source. Returns the largest errors seen.
+pub fn round_trip<K: InverseKinematics<6>>(
+    robot: &K,
+    description: &Description,
+    samples: usize,
+    seed: u64,
+) -> RoundTripReport {
+    let mut rng = SplitMix64::new(seed);
+    let mut report = RoundTripReport::default();
+    while report.samples < samples {
+        let source = random_joints(description, &mut rng);
+        if source[4].sin().abs() < 1e-6 {
+            continue;
+        }
+        report.samples += 1;
+        let pose = robot.forward(&source);
+        let solutions = robot.inverse(&pose).unwrap_or_else(|e| {
+            panic!(
+                "{}: inverse of the pose at {source:?} failed: {e}",
+                description.name
+            )
+        });
+        let closest = solutions
+            .iter()
+            .map(|q| joint_distance(q, &source))
+            .fold(f64::INFINITY, f64::min);
+        assert!(
+            closest <= 1e-9,
+            "{}: the source {source:?} is not among the {} solutions (closest {closest:e}): {solutions:?}",
+            description.name,
+            solutions.len()
+        );
+        report.worst_source = report.worst_source.max(closest);
+        report.most_solutions = report.most_solutions.max(solutions.len());
+        for q in &solutions {
+            let (position, angle) = pose_error(&robot.forward(q), &pose);
+            assert!(
+                position <= 1e-12 && angle <= 1e-12,
+                "{}: solution {q:?} of source {source:?} misses the pose by {position:e} m, {angle:e} rad",
+                description.name
+            );
+            assert!(
+                within_limits(description, q),
+                "{}: {q:?} outside the limits",
+                description.name
+            );
+            report.worst_position = report.worst_position.max(position);
+            report.worst_angle = report.worst_angle.max(angle);
+        }
+        // "Near": closer to the source than to any other solution (elbow or wrist branches come
+        // arbitrarily close near the singularities), and within 0.05 rad per joint.
+        let other = solutions
+            .iter()
+            .filter(|q| joint_distance(q, &source) > 1e-9)
+            .map(|q| euclidean(q, &source))
+            .fold(f64::INFINITY, f64::min);
+        let reach = (other / (3.0 * 6f64.sqrt())).min(0.05);
+        let near: [f64; 6] = std::array::from_fn(|i| source[i] + rng.uniform(-reach, reach));
+        let nearest = robot
+            .inverse_nearest(&pose, &near)
+            .expect("inverse_nearest");
+        assert!(
+            joint_distance(&nearest, &source) <= 1e-9,
+            "{}: inverse_nearest from {near:?} gave {nearest:?}, not the source {source:?}",
+            description.name
+        );
+    }
+    report
+}
+
+/// The largest errors a round trip saw.
+#[derive(Debug, Default)]
+pub struct RoundTripReport {
+    /// Joint vectors checked.
+    pub samples: usize,
+    /// Largest distance of the source from its nearest solution (rad).
+    pub worst_source: f64,
+    /// Largest position error of any solution (m).
+    pub worst_position: f64,
+    /// Largest orientation error of any solution (rad).
+    pub worst_angle: f64,
+    /// Most solutions for one pose.
+    pub most_solutions: usize,
+}
