@@ -10,6 +10,12 @@
 //! joint limits, and a joint held at a limit by a step that would push it further out is frozen for
 //! that step, so the others keep moving.
 //!
+//! Like any Gauss–Newton method it converges to the root whose basin the seed lies in. A seed on the
+//! other side of a singular surface than the wanted solution (the elbow's stretched position, q5 = 0
+//! of a spherical wrist) may converge to the sibling branch instead, or, when that branch is beyond a
+//! joint limit, stop at the limit with [`IkError::NoConvergence`]: 3 of 20 000 KR210 seeds within
+//! 0.1 rad of a random source, all close to the elbow singularity (`tests/tests/numeric_ik.rs`).
+//!
 //! The iteration loop allocates nothing: [`inverse_nearest`] and [`inverse`] (and
 //! [`FixedChain`](crate::FixedChain)) keep their work arrays on the stack; [`Chain::inverse_numeric`]
 //! allocates its work vectors once per call.
