@@ -1,7 +1,8 @@
 //! Resolving the YAML path and loading the description, with errors on the path literal.
 //!
 //! The path in `#[dh(file = "...")]` is relative to the directory of the invoking crate's
-//! `Cargo.toml`: [`MANIFEST_DIR_OVERRIDE`] if it is set, else `CARGO_MANIFEST_DIR`. Every error is
+//! `Cargo.toml`: `CARGO_MANIFEST_DIR`, or [`MANIFEST_DIR_OVERRIDE`] for the crates cargo was asked to
+//! build (see there). Every error is
 //! attached to the `file = "..."` literal, and names the file as the user wrote it, so messages are
 //! the same on every machine.
 
@@ -14,11 +15,12 @@ use dh_runtime::Description;
 use crate::attr::DhAttr;
 
 /// Environment variable that, when set, replaces `CARGO_MANIFEST_DIR` as the directory `file` is
-/// relative to.
+/// relative to, in the crates cargo was asked to build (those with `CARGO_PRIMARY_PACKAGE` set).
 ///
 /// Test harnesses that build code in a scratch crate (trybuild moves `CARGO_MANIFEST_DIR` to its own
 /// project under `target/`) set it to the real crate's directory, as dtolnay suggests in trybuild
-/// issue #202.
+/// issue #202. Dependencies of the scratch crate that derive `Kinematics` themselves (`robots`) keep
+/// resolving against their own directory.
 pub const MANIFEST_DIR_OVERRIDE: &str = "DH_MANIFEST_DIR";
 
 /// A loaded, validated description and where it came from.
@@ -66,7 +68,13 @@ fn check_relative(written: &str) -> Result<&Path, String> {
 
 /// The directory relative paths start from.
 fn manifest_dir() -> Result<PathBuf, String> {
-    [MANIFEST_DIR_OVERRIDE, "CARGO_MANIFEST_DIR"]
+    let primary = std::env::var_os("CARGO_PRIMARY_PACKAGE").is_some();
+    let candidates: &[&str] = if primary {
+        &[MANIFEST_DIR_OVERRIDE, "CARGO_MANIFEST_DIR"]
+    } else {
+        &["CARGO_MANIFEST_DIR"]
+    };
+    candidates
         .iter()
         .find_map(|name| std::env::var_os(name).filter(|dir| !dir.is_empty()))
         .map(PathBuf::from)

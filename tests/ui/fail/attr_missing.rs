@@ -1,0 +1,4 @@
+#[derive(dh_macro::Kinematics)]
+pub struct Robot;
+
+fn main() {}
