@@ -1,4 +1,4 @@
-//! The closed-form solver finds as many solutions as rs-opw-kinematics, with the same joint limits
+//! The generated closed-form solver finds as many solutions as rs-opw-kinematics, with the same joint limits
 //! and counted modulo 2π, on 10 000 random poses per robot: half from random joint vectors within
 //! the limits, half random positions and orientations in a box around the arm (many out of reach).
 
@@ -11,9 +11,10 @@ use std::f64::consts::TAU;
 
 use dh_runtime::nalgebra::{Isometry3, Quaternion, Translation3, UnitQuaternion};
 use dh_runtime::rng::SplitMix64;
-use dh_runtime::{Description, ForwardKinematics, InverseKinematics};
+use dh_runtime::{Description, InverseKinematics};
 use inverse_support::{load, random_joints, RuntimeArm};
 use peers::OpwPeer;
+use robots::{AbbIrb2400, FanucM20ia, Kr210};
 use rs_opw_kinematics::constraints::{Constraints, BY_PREV};
 
 const POSES: usize = 10_000;
@@ -51,14 +52,13 @@ fn distinct_modulo_turns(solutions: &[[f64; 6]]) -> usize {
     kept.len()
 }
 
-fn compare(file: &str, peer: OpwPeer, seed: u64) {
+fn compare<K: InverseKinematics<6>>(ours: &K, file: &str, peer: OpwPeer, seed: u64) {
     let description: Description = load(file);
-    let ours = RuntimeArm::new(&description);
     let limits = |end: fn(&dh_runtime::Limits) -> f64| -> [f64; 6] {
         std::array::from_fn(|i| end(&description.joints[i].limits.expect("limits")))
     };
     let constraints = Constraints::new(limits(|l| l.lower), limits(|l| l.upper), BY_PREV);
-    let reach = ours.arm.elbow_reach.1 + 1.0;
+    let reach = RuntimeArm::new(&description).arm.elbow_reach.1 + 1.0;
     let mut rng = SplitMix64::new(seed);
     let (mut reachable, mut total_solutions) = (0, 0);
     for i in 0..POSES {
@@ -101,15 +101,15 @@ fn compare(file: &str, peer: OpwPeer, seed: u64) {
 
 #[test]
 fn kr210_counts_agree_with_rs_opw() {
-    compare("kr210.yaml", OpwPeer::kr210(), 11);
+    compare(&Kr210, "kr210.yaml", OpwPeer::kr210(), 11);
 }
 
 #[test]
 fn irb2400_counts_agree_with_rs_opw() {
-    compare("irb2400.yaml", OpwPeer::irb2400(), 12);
+    compare(&AbbIrb2400, "irb2400.yaml", OpwPeer::irb2400(), 12);
 }
 
 #[test]
 fn m20ia_counts_agree_with_rs_opw() {
-    compare("m20ia.yaml", OpwPeer::m20ia(), 13);
+    compare(&FanucM20ia, "m20ia.yaml", OpwPeer::m20ia(), 13);
 }
