@@ -13,9 +13,10 @@ use std::fmt;
 pub struct OpCounts {
     /// Distinct angles whose sine and/or cosine is evaluated (one `sin_cos`, `sin` or `cos` call each).
     pub sin_cos: usize,
-    /// Floating-point multiplications.
+    /// Floating-point multiplications (constant factors folded at compile time).
     pub multiplications: usize,
-    /// Floating-point additions and subtractions (sign changes are free and not counted).
+    /// Floating-point additions and subtractions, those in `sin_cos` arguments (`q2 + q3`) included
+    /// (sign changes are free and not counted).
     pub additions: usize,
 }
 

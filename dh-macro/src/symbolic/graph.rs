@@ -41,7 +41,7 @@ pub struct Counts {
     pub sin_cos: usize,
     /// Multiplications.
     pub multiplications: usize,
-    /// Additions and subtractions.
+    /// Additions and subtractions, those in `sin_cos` arguments (`q[1] + q[2]`) included.
     pub additions: usize,
 }
 
@@ -286,7 +286,12 @@ impl Graph {
                 _ => {}
             }
         }
-        counts.sin_cos = angles.iter().filter(|&&used| used).count();
+        // the arguments of the sin_cos calls: `q[1] + q[2]`, `q[5] + 0.3`, `2.0 * q[0]`
+        for (angle, _) in self.angles.iter().zip(&angles).filter(|(_, &used)| used) {
+            counts.sin_cos += 1;
+            counts.additions += angle.terms.len() - 1 + usize::from(angle.offset != 0.0);
+            counts.multiplications += angle.terms.iter().filter(|t| t.1.abs() != 1).count();
+        }
         counts
     }
 
