@@ -132,7 +132,7 @@ struct ArmBranch {
 struct Failures {
     /// Smallest distance (metres) by which a branch missed the reach.
     reach_excess: Option<f64>,
-    /// Smallest limit violation: (gap, joint index, value).
+    /// The blocked branch with the smallest total limit violation: (total, worst joint, its value).
     limit: Option<(f64, usize, f64)>,
 }
 
@@ -395,17 +395,26 @@ impl SphericalWristArm {
     {
         let mut values = [[0.0; MAX_EQUIVALENTS]; 6];
         let mut counts = [0usize; 6];
+        // A blocked branch is scored by its total limit violation; its worst joint is reported.
+        let mut total_gap = 0.0;
+        let mut worst: Option<(f64, usize, f64)> = None;
         for j in 0..6 {
             counts[j] = equivalents(q[j], self.limits[j], &mut values[j]);
             if counts[j] == 0 {
                 if let Some((lower, upper)) = self.limits[j] {
                     let (gap, value) = nearest_outside(q[j], lower, upper);
-                    if failures.limit.is_none_or(|(best, _, _)| gap < best) {
-                        failures.limit = Some((gap, j, value));
+                    total_gap += gap;
+                    if worst.is_none_or(|(largest, _, _)| gap > largest) {
+                        worst = Some((gap, j, value));
                     }
                 }
-                return;
             }
+        }
+        if let Some((_, joint, value)) = worst {
+            if failures.limit.is_none_or(|(best, _, _)| total_gap < best) {
+                failures.limit = Some((total_gap, joint, value));
+            }
+            return;
         }
         let first = [
             values[0][0],
