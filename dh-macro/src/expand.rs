@@ -43,13 +43,14 @@ fn try_derive(input: &syn::DeriveInput) -> Result<TokenStream, syn::Error> {
     let source_const = codegen::source_const(ident, &source);
     let reference = forward.reference;
     let path = loaded.path.to_string_lossy().into_owned();
-    Ok(quote! {
+    codegen::allow_generated_lints(quote! {
         // Editing the YAML file rebuilds the crate.
         const _: &str = ::core::include_str!(#path);
         #executable
         #reference
         #source_const
     })
+    .map_err(on_file)
 }
 
 fn dump(dir: &Path, ident: &syn::Ident, source: &str) -> Result<(), String> {

@@ -107,8 +107,9 @@ fn compare(
         for (j, &value) in row.iter().enumerate() {
             let expected = reference[(i, j)];
             let difference = (value - expected).abs();
-            // written so that NaN fails
-            if !(difference <= TOLERANCE * (1.0 + expected.abs())) {
+            let within = difference <= TOLERANCE * (1.0 + expected.abs());
+            // a NaN on either side is a mismatch too
+            if !within || difference.is_nan() {
                 return Err(format!(
                     "dh-macro self-check failed: entry (row {}, column {}) of {name} at q = {q:?} \
                      evaluates to {value:e}, but the product of the DH matrices gives {expected:e}; \

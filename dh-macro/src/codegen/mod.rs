@@ -22,13 +22,31 @@ pub struct Forward {
     pub reference: TokenStream,
 }
 
+/// Lints that literal-heavy generated code trips by design (`1.5707963267948966` is a folded
+/// constant, not a hand-typed π/2; a straight-line pose is long).
 const ALLOWED_LINTS: &str =
     "clippy::approx_constant, clippy::excessive_precision, clippy::unreadable_literal, \
      clippy::too_many_lines, clippy::many_single_char_names, clippy::similar_names";
 
-fn allow() -> TokenStream {
+/// `items` with `#[allow(...)]` of [`ALLOWED_LINTS`] on every item (ours and the inverse
+/// kinematics'), so a user's `clippy -D warnings` is about their code only.
+pub fn allow_generated_lints(items: TokenStream) -> Result<TokenStream, String> {
+    let mut file: syn::File = syn::parse2(items).map_err(|e| {
+        format!("dh-macro generated code that does not parse ({e}); please report this")
+    })?;
     let lints: TokenStream = ALLOWED_LINTS.parse().expect("lint list is valid tokens");
-    quote! { #[allow(#lints)] }
+    let allow: syn::Attribute = syn::parse_quote!(#[allow(#lints)]);
+    for item in &mut file.items {
+        match item {
+            syn::Item::Impl(i) => i.attrs.push(allow.clone()),
+            syn::Item::Const(i) => i.attrs.push(allow.clone()),
+            syn::Item::Fn(i) => i.attrs.push(allow.clone()),
+            syn::Item::Static(i) => i.attrs.push(allow.clone()),
+            syn::Item::Mod(i) => i.attrs.push(allow.clone()),
+            _ => {}
+        }
+    }
+    Ok(quote! { #file })
 }
 
 /// The forward-kinematics items of `ident`.
@@ -42,7 +60,6 @@ pub fn forward(
     let n = Literal::usize_unsuffixed(model.dof);
     let frame_count = Literal::usize_unsuffixed(model.dof + 2);
     let counts = plan.forward.counts();
-    let allow = allow();
 
     let names = description.joints.iter().map(|j| j.name.as_ref());
     let limits = description.joints.iter().map(|j| match &j.limits {
@@ -89,7 +106,6 @@ pub fn forward(
         "The joint limits (radians or metres), base to tip; `None` where the file gives none.";
 
     let code = quote! {
-        #allow
         impl ::dh_runtime::ForwardKinematics<#n> for #ident {
             #[inline]
             fn forward(&self, q: &[f64; #n]) -> ::dh_runtime::nalgebra::Isometry3<f64> {
@@ -99,7 +115,6 @@ pub fn forward(
         }
 
         #[doc = #overview]
-        #allow
         impl #ident {
             /// The number of joints.
             pub const DOF: usize = #n;
@@ -158,7 +173,6 @@ pub fn forward(
     );
     let latex_doc = "The same matrices as LaTeX (an `aligned` environment of `bmatrix`es).";
     let reference = quote! {
-        #allow
         impl #ident {
             #[doc = #description_doc]
             pub const DESCRIPTION: ::dh_runtime::Description = #description_tokens;
