@@ -159,7 +159,8 @@ pub struct InverseReport<const N: usize> {
     /// Largest such angle, radians.
     pub worst_orientation: f64,
     /// Checked samples for which `inverse_nearest`, seeded within [`NEAREST_SEED_OFFSET`] of the
-    /// source, did not return the source within [`ROUND_TRIP_TOLERANCE`] (or returned an error).
+    /// source, did not return (within [`ROUND_TRIP_TOLERANCE`]) the source or, if one of the returned
+    /// solutions lies closer to the seed (unweighted joint distance), that solution; errors count too.
     pub nearest_misses: usize,
 }
 
@@ -211,7 +212,8 @@ impl<const N: usize> fmt::Display for InverseReport<N> {
 /// The round trip at `samples` random joint vectors within limits drawn from `seed`: each vector q
 /// that `keep` accepts is mapped to its pose by `chain`, then `ik.inverse` must contain q within
 /// [`ROUND_TRIP_TOLERANCE`] (exactly q, not a 2π-equivalent), every solution must reproduce the pose
-/// (measured with `chain`) and lie within limits, and `ik.inverse_nearest` seeded near q must return q.
+/// (measured with `chain`) and lie within limits, and `ik.inverse_nearest` seeded near q must return q
+/// (or a returned solution nearer the seed, see [`InverseReport::nearest_misses`]).
 pub fn inverse<const N: usize, K: InverseKinematics<N> + ?Sized>(
     ik: &K,
     chain: &Chain,
@@ -247,11 +249,20 @@ pub fn inverse<const N: usize, K: InverseKinematics<N> + ?Sized>(
         }
         let pose = chain.end_pose_unchecked(&q);
         let mut found = false;
+        // What `inverse_nearest(pose, near)` must return: the source, unless a returned solution
+        // lies closer to the seed (near a singularity two branches can be that close).
+        let mut expected_nearest = q;
+        let mut expected_distance = squared_distance(&q, &near);
         match ik.inverse(&pose) {
             Ok(solutions) => {
                 report.solutions += solutions.len();
                 for solution in solutions.iter() {
                     found |= max_difference(solution, &q) <= ROUND_TRIP_TOLERANCE;
+                    let distance = squared_distance(solution, &near);
+                    if distance < expected_distance {
+                        expected_distance = distance;
+                        expected_nearest = *solution;
+                    }
                     let within = solution
                         .iter()
                         .zip(joints.iter())
@@ -278,7 +289,7 @@ pub fn inverse<const N: usize, K: InverseKinematics<N> + ?Sized>(
         }
         let nearest_ok = ik
             .inverse_nearest(&pose, &near)
-            .is_ok_and(|n| max_difference(&n, &q) <= ROUND_TRIP_TOLERANCE);
+            .is_ok_and(|n| max_difference(&n, &expected_nearest) <= ROUND_TRIP_TOLERANCE);
         if !nearest_ok {
             report.nearest_misses += 1;
         }
@@ -305,6 +316,10 @@ fn draw<const N: usize>(chain: &Chain, rng: &mut SplitMix64) -> [f64; N] {
         *value = rng.uniform(lower, upper);
     }
     q
+}
+
+fn squared_distance<const N: usize>(a: &[f64; N], b: &[f64; N]) -> f64 {
+    a.iter().zip(b.iter()).map(|(x, y)| (x - y) * (x - y)).sum()
 }
 
 fn max_difference<const N: usize>(a: &[f64; N], b: &[f64; N]) -> f64 {

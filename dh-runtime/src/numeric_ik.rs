@@ -81,6 +81,9 @@ impl Default for NumericIkOptions {
 /// the same solutions in the same order.
 const SEED_STREAM: u64 = 0x5EED_0FD4_1C5E_ED00;
 
+/// Extra steps taken after convergence (see `polish`).
+const POLISH_STEPS: usize = 3;
+
 /// Damping beyond which the solver gives up: steps have become too short to make progress.
 const MAX_DAMPING: f64 = 1e9;
 
@@ -310,6 +313,7 @@ fn solve(
     let mut iterations = 0;
     loop {
         if error.converged(options) {
+            polish(chain, target, q, work, options, error);
             return Ok(iterations);
         }
         if iterations >= options.max_iterations || damping > MAX_DAMPING {
@@ -353,6 +357,38 @@ fn solve(
         } else {
             damping *= 8.0;
         }
+    }
+}
+
+/// A converged `q` is only as accurate in joint space as the tolerances divided by the Jacobian's
+/// smallest singular value; a few nearly undamped steps (quadratic convergence) take it to rounding
+/// level, for a negligible cost. Steps that would not lower the error are not taken.
+fn polish(
+    chain: &Chain,
+    target: &Isometry3<f64>,
+    q: &mut [f64],
+    work: &mut Work<'_>,
+    options: &NumericIkOptions,
+    mut error: PoseError,
+) {
+    let joints = &chain.description().joints;
+    let weights = row_weights(options);
+    for _ in 0..POLISH_STEPS {
+        work.free.fill(true);
+        if !damped_step(work, &weights, &error.weighted, MIN_DAMPING) {
+            return;
+        }
+        for (i, joint) in joints.iter().enumerate() {
+            work.candidate[i] = clamp_to(joint.limits, q[i] + work.step[i]);
+        }
+        let candidate_pose = chain.end_pose_unchecked(work.candidate);
+        let candidate_error = PoseError::new(target, &candidate_pose, options);
+        if !(candidate_error.cost() < error.cost() && candidate_error.converged(options)) {
+            return;
+        }
+        q.copy_from_slice(work.candidate);
+        chain.jacobian_columns_unchecked(q, work.columns);
+        error = candidate_error;
     }
 }
 
