@@ -2,6 +2,7 @@
 
 use std::process::ExitCode;
 
+use dh_runtime::IkMode;
 use indicatif::{ProgressBar, ProgressStyle};
 use robots::registry::{self, ForwardCheck, InverseCheck, Robot};
 use serde_json::{json, Value};
@@ -17,7 +18,7 @@ pub fn run(robot: &str, samples: usize, seed: u64, json: bool) -> Result<ExitCod
     let robot = registry::find(robot)?;
     let robot = robot.as_ref();
     let batches = samples.div_ceil(BATCH);
-    let total = if robot.has_inverse() { 2 } else { 1 } * samples;
+    let total = 2 * samples;
     let bar = ProgressBar::new(total as u64);
     bar.set_style(
         ProgressStyle::with_template("{msg:>8} {bar:40} {pos}/{len} samples {elapsed_precise}")
@@ -29,7 +30,7 @@ pub fn run(robot: &str, samples: usize, seed: u64, json: bool) -> Result<ExitCod
     bar.set_message("forward");
     let mut forward: Option<ForwardCheck> = None;
     for b in 0..batches {
-        let report = robot.check_forward(batch_size(b), batch_seed(b));
+        let report = robot.check_forward(batch_size(b), batch_seed(b))?;
         forward = Some(match forward {
             Some(f) => f.merge(report),
             None => report,
@@ -38,17 +39,13 @@ pub fn run(robot: &str, samples: usize, seed: u64, json: bool) -> Result<ExitCod
     }
     bar.set_message("inverse");
     let mut inverse: Option<InverseCheck> = None;
-    if robot.has_inverse() {
-        for b in 0..batches {
-            let Some(report) = robot.check_inverse(batch_size(b), batch_seed(b)) else {
-                break;
-            };
-            inverse = Some(match inverse {
-                Some(i) => i.merge(report),
-                None => report,
-            });
-            bar.inc(batch_size(b) as u64);
-        }
+    for b in 0..batches {
+        let report = robot.check_inverse(batch_size(b), batch_seed(b))?;
+        inverse = Some(match inverse {
+            Some(i) => i.merge(report),
+            None => report,
+        });
+        bar.inc(batch_size(b) as u64);
     }
     bar.finish_and_clear();
 
@@ -71,10 +68,10 @@ pub fn run(robot: &str, samples: usize, seed: u64, json: bool) -> Result<ExitCod
 
 fn print_text(robot: &dyn Robot, forward: Option<&ForwardCheck>, inverse: Option<&InverseCheck>) {
     println!(
-        "{} ({}), {} kinematics against the numeric chain",
+        "{} ({}): generated forward kinematics and {} inverse kinematics against the numeric chain",
         robot.description().name,
         robot.name(),
-        robot.backend()
+        ik_kind(robot)
     );
     if let Some(f) = forward {
         println!(
@@ -117,6 +114,15 @@ fn print_text(robot: &dyn Robot, forward: Option<&ForwardCheck>, inverse: Option
     }
 }
 
+/// `closed-form` or `numeric`.
+fn ik_kind(robot: &dyn Robot) -> &'static str {
+    match robot.description().ik {
+        IkMode::Closed => "closed-form",
+        IkMode::Numeric => "numeric",
+        IkMode::None => "no",
+    }
+}
+
 fn percent(part: usize, whole: usize) -> f64 {
     if whole == 0 {
         100.0
@@ -132,7 +138,7 @@ fn report_json(
 ) -> Value {
     json!({
         "robot": robot.name(),
-        "backend": robot.backend().to_string(),
+        "ik": ik_kind(robot),
         "forward": forward.map(|f| json!({
             "samples": f.samples,
             "worst_position": f.worst_position,

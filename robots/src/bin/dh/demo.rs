@@ -127,10 +127,9 @@ fn summary(robot: &dyn Robot, waypoints: &[Waypoint], steps: &[Step]) -> String 
     let mut text = String::new();
     let _ = writeln!(
         text,
-        "{} ({} kinematics): pick and place, {} poses over {:.2} s, each solved with \
+        "{}: pick and place, {} poses over {:.2} s, each solved with \
          inverse_nearest from the previous joints",
         robot.description().name,
-        robot.backend(),
         waypoints.len(),
         waypoints.last().map_or(0.0, |w| w.time)
     );

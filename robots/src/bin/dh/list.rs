@@ -7,24 +7,20 @@ use robots::registry;
 
 use crate::error::CliError;
 
-/// Prints one line per built-in robot: its name, joint count, IK, backend and full name.
+/// Prints one line per built-in robot: its name, joint count, kind of IK and full name.
 pub fn run() -> Result<ExitCode, CliError> {
-    println!(
-        "{:<10} {:>3}  {:<8} {:<10} description",
-        "name", "dof", "ik", "backend"
-    );
-    for robot in registry::builtin()? {
+    println!("{:<10} {:>3}  {:<8} description", "name", "dof", "ik");
+    for robot in registry::builtin() {
         let ik = match robot.description().ik {
             IkMode::Closed => "closed",
             IkMode::Numeric => "numeric",
             IkMode::None => "none",
         };
         println!(
-            "{:<10} {:>3}  {:<8} {:<10} {}",
+            "{:<10} {:>3}  {:<8} {}",
             robot.name(),
             robot.dof(),
             ik,
-            robot.backend(),
             robot.description().name
         );
     }

@@ -27,40 +27,17 @@ pub enum Format {
 pub fn run(robot: &str, format: Format) -> Result<ExitCode, CliError> {
     let robot = registry::find(robot)?;
     let robot = robot.as_ref();
-    let missing = |what: &str| {
-        CliError::Usage(format!(
-            "`{}` has no {what}: its kinematics are not generated ({} backend)",
-            robot.name(),
-            robot.backend()
-        ))
-    };
     match format {
         Format::Text => {
             print!("{}", text_table(robot.description()));
-            if let Some(symbolic) = robot.symbolic_text() {
-                println!("\n{}", symbolic.trim_end());
-            }
+            println!("\n{}", robot.symbolic_text().trim_end());
         }
         Format::Markdown => {
             print!("{}", markdown_table(robot.description()));
-            if let Some(symbolic) = robot.symbolic_text() {
-                println!("\n```text\n{}\n```", symbolic.trim_end());
-            }
+            println!("\n```text\n{}\n```", robot.symbolic_text().trim_end());
         }
-        Format::Latex => println!(
-            "{}",
-            robot
-                .symbolic_latex()
-                .ok_or_else(|| missing("LaTeX transforms"))?
-                .trim_end()
-        ),
-        Format::Rust => println!(
-            "{}",
-            robot
-                .generated_source()
-                .ok_or_else(|| missing("generated source"))?
-                .trim_end()
-        ),
+        Format::Latex => println!("{}", robot.symbolic_latex().trim_end()),
+        Format::Rust => println!("{}", robot.generated_source().trim_end()),
     }
     Ok(ExitCode::SUCCESS)
 }
