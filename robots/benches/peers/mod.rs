@@ -16,6 +16,8 @@ use rs_opw_kinematics::parameters::opw_kinematics::Parameters;
 pub struct OpwPeer {
     /// The solver, without joint constraints (it then returns every solution wrapped into [-π, π]).
     pub kinematics: OPWKinematics,
+    /// The parameters `kinematics` was built from.
+    pub parameters: Parameters,
     /// rs-opw's flange frame in our tool frame: `flange = tool * tool_to_flange`.
     tool_to_flange: Isometry3<f64>,
 }
@@ -57,6 +59,7 @@ impl OpwPeer {
     fn new(parameters: Parameters, tool_to_flange: Isometry3<f64>) -> Self {
         OpwPeer {
             kinematics: OPWKinematics::new(parameters),
+            parameters,
             tool_to_flange,
         }
     }

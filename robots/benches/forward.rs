@@ -1,0 +1,88 @@
+//! Forward kinematics of the KUKA KR210, every contender on the same 64 joint vectors in one run:
+//! the numeric reference `Chain::end_pose`, rs-opw-kinematics' `forward` (closed-form OPW model) and
+//! the `k` crate's serial chain, all proven equal to each other by `tests/tests/peers_agree.rs`.
+//!
+//! Run with `cargo bench -p robots --bench forward`. One iteration evaluates all 64 vectors, so the
+//! time per pose is the reported time / 64 (criterion also prints it as throughput).
+
+use std::hint::black_box;
+use std::time::Duration;
+
+use criterion::{criterion_group, criterion_main, Criterion, Throughput};
+use dh_runtime::rng::SplitMix64;
+use dh_runtime::{Chain, Description};
+
+#[allow(dead_code)]
+mod peers;
+
+/// How many joint vectors each iteration cycles through.
+const POSES: usize = 64;
+
+fn kr210() -> Description {
+    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/kr210.yaml");
+    Description::from_file(path).unwrap_or_else(|e| panic!("{e}"))
+}
+
+/// A fixed set of joint vectors, uniform within the KR210's limits.
+fn joint_vectors(description: &Description) -> Vec<[f64; 6]> {
+    let mut rng = SplitMix64::new(0x00F0_4A4D);
+    (0..POSES)
+        .map(|_| {
+            let mut q = [0.0; 6];
+            for (value, joint) in q.iter_mut().zip(description.joints.iter()) {
+                let limits = joint.limits.expect("the KR210 has limits on every joint");
+                *value = rng.uniform(limits.lower, limits.upper);
+            }
+            q
+        })
+        .collect()
+}
+
+fn forward(c: &mut Criterion) {
+    let description = kr210();
+    let joints = joint_vectors(&description);
+    let chain = Chain::new(&description);
+    let opw = peers::OpwPeer::kr210();
+    let k_chain = peers::k_kr210(&description);
+
+    let mut group = c.benchmark_group("kr210_forward");
+    group.throughput(Throughput::Elements(POSES as u64));
+    group.bench_function("chain_end_pose", |b| {
+        b.iter(|| {
+            for q in &joints {
+                black_box(chain.end_pose(black_box(q)).expect("six joints"));
+            }
+        })
+    });
+    group.bench_function("rs_opw_forward", |b| {
+        // rs-opw's own pose type: no conversion is timed.
+        b.iter(|| {
+            for q in &joints {
+                black_box(rs_opw_kinematics::kinematic_traits::Kinematics::forward(
+                    &opw.kinematics,
+                    black_box(q),
+                ));
+            }
+        })
+    });
+    group.bench_function("k_forward", |b| {
+        // Setting the joints and composing the local transforms; k's pose type, no conversion.
+        b.iter(|| {
+            for q in &joints {
+                k_chain.set_joint_positions_unchecked(black_box(q));
+                black_box(k_chain.end_transform());
+            }
+        })
+    });
+    group.finish();
+}
+
+criterion_group! {
+    name = benches;
+    config = Criterion::default()
+        .warm_up_time(Duration::from_secs(1))
+        .measurement_time(Duration::from_secs(3))
+        .sample_size(50);
+    targets = forward
+}
+criterion_main!(benches);
