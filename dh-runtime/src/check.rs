@@ -21,7 +21,7 @@
 //! let chain = Chain::new(&description);
 //! let fixed = FixedChain::<2>::new(chain.clone()).unwrap();
 //! let report = check::forward(&fixed, &chain, 100, 7).unwrap();
-//! assert!(report.worst_position == 0.0 && report.worst_orientation == 0.0);
+//! assert!(report.within(1e-15, 1e-15)); // the same arithmetic: rounding in the comparison only
 //! println!("{report}");
 //! ```
 
