@@ -27,8 +27,16 @@ fn try_derive(input: &syn::DeriveInput) -> Result<TokenStream, syn::Error> {
 
     let model = Model::new(description);
     let plan = Plan::new(&model);
-    self_check::run(description, &model, &plan).map_err(on_file)?;
-    let forward = codegen::forward(description, &model, &plan, ident, &attr.file.value());
+    let bodies = codegen::Bodies::new(&plan);
+    self_check::run(description, &model, &bodies).map_err(on_file)?;
+    let forward = codegen::forward(
+        description,
+        &model,
+        &plan,
+        &bodies,
+        ident,
+        &attr.file.value(),
+    );
     let inverse = ik::emit(description, ident).map_err(on_file)?;
 
     let code = forward.code;

@@ -1,14 +1,26 @@
-//! The compile-time self-check: before any code is emitted, every generated expression and every
-//! documented matrix is evaluated at several joint vectors and compared with the plain numeric product
-//! of the DH matrices ([`dh_runtime::Chain`]). A mismatch is a compile error naming the entry.
+//! The compile-time self-check: before any code is emitted, the emitted function bodies (run by a
+//! small interpreter, [`interpret`]) and every documented matrix are evaluated at several joint
+//! vectors and compared with the plain numeric product of the DH matrices ([`dh_runtime::Chain`]).
+//! A mismatch is a compile error naming the entry.
+
+pub(crate) mod interpret;
 
 use dh_runtime::check::sample_range;
 use dh_runtime::nalgebra::{Isometry3, Matrix4};
 use dh_runtime::rng::SplitMix64;
 use dh_runtime::{chain, Chain, Description};
 
+use crate::codegen::{Bodies, Body};
 use crate::symbolic::model::{Model, Reference};
-use crate::symbolic::plan::{Plan, Program};
+
+use interpret::Compiled;
+
+/// The three bodies, parsed once.
+struct Programs {
+    forward: Compiled,
+    frames: Compiled,
+    links: Compiled,
+}
 
 /// Joint vectors checked: the zero vector, then random vectors within the limits.
 const SAMPLES: usize = 8;
@@ -17,8 +29,15 @@ const SAMPLES: usize = 8;
 /// far below any real mistake.
 const TOLERANCE: f64 = 1e-9;
 
-/// Checks `plan` and the shown matrices of `model` against the numeric chain of `description`.
-pub fn run(description: &Description, model: &Model, plan: &Plan) -> Result<(), String> {
+/// Checks the emitted `bodies` and the shown matrices of `model` against the numeric chain of
+/// `description`.
+pub fn run(description: &Description, model: &Model, bodies: &Bodies) -> Result<(), String> {
+    let compile = |body: &Body| Compiled::new(&body.statements, &body.entries);
+    let programs = Programs {
+        forward: compile(&bodies.forward)?,
+        frames: compile(&bodies.frames)?,
+        links: compile(&bodies.links)?,
+    };
     let chain = Chain::new(description);
     let mut rng = SplitMix64::new(0x5e1f_c8ec);
     for sample in 0..SAMPLES {
@@ -34,12 +53,12 @@ pub fn run(description: &Description, model: &Model, plan: &Plan) -> Result<(), 
                 }
             })
             .collect();
-        check_at(&chain, model, plan, &q)?;
+        check_at(&chain, model, &programs, &q)?;
     }
     Ok(())
 }
 
-fn check_at(chain: &Chain, model: &Model, plan: &Plan, q: &[f64]) -> Result<(), String> {
+fn check_at(chain: &Chain, model: &Model, programs: &Programs, q: &[f64]) -> Result<(), String> {
     let links: Vec<Isometry3<f64>> = (0..q.len())
         .map(|i| chain.link_transform(i, q[i]).expect("index below dof"))
         .collect();
@@ -51,11 +70,11 @@ fn check_at(chain: &Chain, model: &Model, plan: &Plan, q: &[f64]) -> Result<(), 
             .fold(Isometry3::identity(), |acc, l| acc * l)
     };
 
-    compare_program("the tool pose (`forward`)", &plan.forward, &[end], q)?;
-    compare_program("a frame (`frames`)", &plan.frames, &frames, q)?;
+    compare_program("the tool pose (`forward`)", &programs.forward, &[end], q)?;
+    compare_program("frame (`frames`)", &programs.frames, &frames, q)?;
     compare_program(
-        "a link transform (`link_transforms`)",
-        &plan.links,
+        "link transform (`link_transforms`)",
+        &programs.links,
         &links,
         q,
     )?;
@@ -78,21 +97,18 @@ fn check_at(chain: &Chain, model: &Model, plan: &Plan, q: &[f64]) -> Result<(), 
 
 fn compare_program(
     what: &str,
-    program: &Program,
+    program: &Compiled,
     references: &[Isometry3<f64>],
     q: &[f64],
 ) -> Result<(), String> {
-    let values = program.graph.eval(q);
-    for (n, (output, reference)) in program.outputs.iter().zip(references).enumerate() {
-        let entries = output.entries().map(|id| values[id.0 as usize]);
-        let generated: [[f64; 4]; 3] =
-            std::array::from_fn(|i| std::array::from_fn(|j| entries[4 * i + j]));
+    let outputs = program.run(q)?;
+    for (n, (generated, reference)) in outputs.iter().zip(references).enumerate() {
         let name = if references.len() > 1 {
-            format!("{what}, number {n}")
+            format!("{what} {n}")
         } else {
             what.to_string()
         };
-        compare(&name, &generated, &reference.to_homogeneous(), q)?;
+        compare(&name, generated, &reference.to_homogeneous(), q)?;
     }
     Ok(())
 }
@@ -127,14 +143,20 @@ fn compare(
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::symbolic::plan::Plan;
     use crate::test_robots;
 
     #[test]
     fn generated_expressions_agree_with_the_chain() {
-        for description in [test_robots::kr210(), test_robots::mixed()] {
+        for description in [
+            test_robots::kr210(),
+            test_robots::mixed(),
+            test_robots::planar(5),
+            test_robots::snake(9),
+        ] {
             let model = Model::new(&description);
             let plan = Plan::new(&model);
-            run(&description, &model, &plan).unwrap();
+            run(&description, &model, &Bodies::new(&plan)).unwrap();
         }
     }
 
@@ -146,7 +168,7 @@ mod tests {
         // corrupt one entry of the tool pose: replace r12 by r11
         let output = &mut plan.forward.outputs[0];
         output.rotation[0][1] = output.rotation[0][0];
-        let message = run(&description, &model, &plan).unwrap_err();
+        let message = run(&description, &model, &Bodies::new(&plan)).unwrap_err();
         assert!(
             message.contains("entry (row 1, column 2) of the tool pose"),
             "{message}"

@@ -68,3 +68,37 @@ pub fn mixed() -> Description {
         tool: Cow::Owned(vec![Elementary::Tx(0.05), Elementary::Ry(0.2)]),
     }
 }
+
+/// `n` revolute joints whose twists alternate between ±π/2 and 0.7 rad: no parallel axes, so the
+/// expanded frames grow quickly.
+pub fn snake(n: usize) -> Description {
+    let joints = (0..n)
+        .map(|i| {
+            let alpha = if i % 2 == 0 { FRAC_PI_2 } else { 0.7 };
+            revolute(alpha, 0.1, 0.05 * i as f64, 0.0, 3.0)
+        })
+        .collect::<Vec<_>>();
+    Description {
+        name: Cow::Borrowed("snake"),
+        convention: Convention::Standard,
+        ik: IkMode::None,
+        joints: Cow::Owned(joints),
+        base: Cow::Borrowed(&[]),
+        tool: Cow::Borrowed(&[]),
+    }
+}
+
+/// A planar arm of `n` parallel revolute joints (modified convention, all twists 0).
+pub fn planar(n: usize) -> Description {
+    let joints = (0..n)
+        .map(|i| revolute(0.0, 0.3 + 0.01 * i as f64, 0.0, 0.0, 3.0))
+        .collect::<Vec<_>>();
+    Description {
+        name: Cow::Borrowed("planar"),
+        convention: Convention::Modified,
+        ik: IkMode::None,
+        joints: Cow::Owned(joints),
+        base: Cow::Borrowed(&[]),
+        tool: Cow::Owned(vec![Elementary::Tx(0.1)]),
+    }
+}

@@ -1,7 +1,7 @@
 //! The rustdoc of the generated items: what each one is, with the simplified symbolic matrices.
 
 use crate::symbolic::graph::Counts;
-use crate::symbolic::model::Named;
+use crate::symbolic::model::{Named, SHOWN_TERMS};
 use crate::symbolic::render::text_matrix;
 
 /// A ```` ```text ```` block of matrices.
@@ -54,20 +54,36 @@ pub fn link_transforms(shown: &[Named]) -> String {
 }
 
 /// Doc of `frames`.
-pub fn frames_doc(shown: &[Named], dof: usize) -> String {
+pub fn frames_doc(shown: &[Named], dof: usize, omitted: bool) -> String {
     format!(
         "The pose of every frame in the base frame at joint values `q`: element 0 is frame 0 (the \
          base transform), element `i` is frame `i` (`1..={dof}`), the last is the tool frame.\n\n\
-         The simplified cumulative transforms and the full chain:\n\n{}",
-        block(&frames(shown))
+         The simplified cumulative transforms and the full chain:\n\n{}{}",
+        block(&frames(shown)),
+        if omitted {
+            omitted_note()
+        } else {
+            String::new()
+        }
+    )
+}
+
+/// The note that replaces frames too long to show.
+pub fn omitted_note() -> String {
+    format!(
+        "(Later frames and the full chain are left out: expanded, they have more than {SHOWN_TERMS} \
+         terms. The generated code does not expand them; it multiplies factored link groups.)\n"
     )
 }
 
 /// Doc of `forward_parts`.
-pub fn forward_parts(full: &Named) -> String {
+pub fn forward_parts(full: Option<&Named>) -> String {
+    let matrices = match full {
+        Some(full) => block(&[full]),
+        None => omitted_note(),
+    };
     format!(
         "The tool pose at joint values `q` as a rotation matrix and a translation, without the \
-         conversion to a quaternion that [`forward`](::dh_runtime::ForwardKinematics::forward) adds.\n\n{}",
-        block(&[full])
+         conversion to a quaternion that [`forward`](::dh_runtime::ForwardKinematics::forward) adds.\n\n{matrices}"
     )
 }

@@ -5,12 +5,14 @@ mod description;
 mod docs;
 mod straight_line;
 
+pub use straight_line::Body;
+
 use dh_runtime::Description;
 use proc_macro2::{Literal, TokenStream};
 use quote::quote;
 
 use crate::symbolic::model::Model;
-use crate::symbolic::plan::{Plan, Program};
+use crate::symbolic::plan::Plan;
 use crate::symbolic::render::{latex_document, text_document};
 
 /// What the forward-kinematics part of a derive emits.
@@ -49,11 +51,33 @@ pub fn allow_generated_lints(items: TokenStream) -> Result<TokenStream, String> 
     Ok(quote! { #file })
 }
 
+/// The emitted bodies of the three generated functions.
+pub struct Bodies {
+    /// `forward_parts`: one output, the tool pose.
+    pub forward: Body,
+    /// `frames`: base, each joint frame, tool.
+    pub frames: Body,
+    /// `link_transforms`: one output per DH row.
+    pub links: Body,
+}
+
+impl Bodies {
+    /// Emits the straight-line code of every program of `plan`.
+    pub fn new(plan: &Plan) -> Self {
+        Bodies {
+            forward: straight_line::body(&plan.forward),
+            frames: straight_line::body(&plan.frames),
+            links: straight_line::body(&plan.links),
+        }
+    }
+}
+
 /// The forward-kinematics items of `ident`.
 pub fn forward(
     description: &Description,
     model: &Model,
     plan: &Plan,
+    bodies: &Bodies,
     ident: &syn::Ident,
     file: &str,
 ) -> Forward {
@@ -72,7 +96,7 @@ pub fn forward(
     let [sin_cos, multiplications, additions] =
         [counts.sin_cos, counts.multiplications, counts.additions];
 
-    let forward_body = pose_body(&plan.forward, |entries| {
+    let forward_body = pose_body(&bodies.forward, |entries| {
         let [r00, r01, r02, px, r10, r11, r12, py, r20, r21, r22, pz] = &entries[0];
         quote! {
             (
@@ -93,14 +117,13 @@ pub fn forward(
         });
         quote! { [#(#items),*] }
     };
-    let frames_body = pose_body(&plan.frames, isometries);
-    let links_body = pose_body(&plan.links, isometries);
+    let frames_body = pose_body(&bodies.frames, isometries);
+    let links_body = pose_body(&bodies.links, isometries);
 
-    let full = model.shown.last().expect("at least one shown transform");
     let overview = docs::overview(&description.name, file, &counts);
     let links_doc = docs::link_transforms(&model.shown);
-    let frames_doc = docs::frames_doc(&model.shown, model.dof);
-    let parts_doc = docs::forward_parts(full);
+    let frames_doc = docs::frames_doc(&model.shown, model.dof, model.frames_omitted());
+    let parts_doc = docs::forward_parts(model.full_chain());
     let names_doc = "The joint names, base to tip.";
     let limits_doc =
         "The joint limits (radians or metres), base to tip; `None` where the file gives none.";
@@ -164,8 +187,15 @@ pub fn forward(
     };
 
     let description_tokens = description::tokens(description);
-    let text = text_document(&model.shown);
-    let latex = latex_document(&model.shown);
+    let mut text = text_document(&model.shown);
+    if model.frames_omitted() {
+        text.push('\n');
+        text.push_str(&docs::omitted_note());
+    }
+    let mut latex = latex_document(&model.shown);
+    if model.frames_omitted() {
+        latex.push_str("% later frames and the full chain are left out: too many terms\n");
+    }
     let description_doc = "The description the code was generated from, as a constant: \
          `dh_runtime::Chain::new(&Self::DESCRIPTION)` is the numeric reference to check it against.";
     let text_doc = format!(
@@ -186,12 +216,8 @@ pub fn forward(
 }
 
 /// A function body: the straight-line statements, then `finish` applied to the output entries.
-fn pose_body(
-    program: &Program,
-    finish: impl Fn(&[[TokenStream; 12]]) -> TokenStream,
-) -> TokenStream {
-    let body = straight_line::body(program);
-    let statements = body.statements;
+fn pose_body(body: &Body, finish: impl Fn(&[[TokenStream; 12]]) -> TokenStream) -> TokenStream {
+    let statements = &body.statements;
     let result = finish(&body.entries);
     quote! {
         #statements

@@ -250,3 +250,45 @@ fn unique(stem: String, taken: &mut HashSet<String>) -> String {
     }
     candidate
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::self_check::interpret::Compiled;
+    use crate::symbolic::model::Model;
+    use crate::symbolic::plan::Plan;
+    use crate::test_robots;
+
+    /// The printed code computes bit for bit what the graph computes: parentheses and operand order
+    /// survive printing.
+    #[test]
+    fn emitted_code_is_the_graph() {
+        for description in [
+            test_robots::kr210(),
+            test_robots::mixed(),
+            test_robots::snake(7),
+        ] {
+            let plan = Plan::new(&Model::new(&description));
+            for program in [&plan.forward, &plan.frames, &plan.links] {
+                let emitted = body(program);
+                let compiled = Compiled::new(&emitted.statements, &emitted.entries).unwrap();
+                let q: Vec<f64> = (0..description.dof())
+                    .map(|i| 0.3 + 0.7 * i as f64)
+                    .collect();
+                let values = program.graph.eval(&q);
+                let outputs = compiled.run(&q).unwrap();
+                for (output, run) in program.outputs.iter().zip(&outputs) {
+                    for (n, id) in output.entries().iter().enumerate() {
+                        let expected = values[id.0 as usize];
+                        assert_eq!(
+                            run[n / 4][n % 4].to_bits(),
+                            expected.to_bits(),
+                            "{}",
+                            description.name
+                        );
+                    }
+                }
+            }
+        }
+    }
+}

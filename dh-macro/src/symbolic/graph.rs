@@ -296,6 +296,7 @@ impl Graph {
     }
 
     /// The values of all nodes at joint values `q`, evaluated exactly as the emitted code does.
+    #[cfg(test)]
     pub fn eval(&self, q: &[f64]) -> Vec<f64> {
         let trig: Vec<(f64, f64)> = self.angles.iter().map(|a| a.eval(q).sin_cos()).collect();
         let mut values: Vec<f64> = Vec::with_capacity(self.nodes.len());

@@ -121,6 +121,11 @@ impl Transform {
         }
     }
 
+    /// The number of terms in all entries together.
+    pub fn term_count(&self) -> usize {
+        self.entries().iter().map(|p| p.terms().count()).sum()
+    }
+
     /// Merges sin/cos products into sum angles in every entry.
     pub fn merge_sum_angles(&mut self) {
         for entry in self.entries_mut() {

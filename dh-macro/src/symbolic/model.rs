@@ -8,6 +8,9 @@ use dh_runtime::{Convention, Description, Elementary, JointKind};
 use super::angle::shift;
 use super::matrix::Transform;
 
+/// The most terms a shown frame may have in all its entries; longer frames are left out.
+pub const SHOWN_TERMS: usize = 2000;
+
 /// What a shown transform equals numerically, for the self-check.
 #[derive(Debug, Clone, PartialEq)]
 pub enum Reference {
@@ -49,7 +52,8 @@ pub struct Model {
     /// The product of each group's links, with sum angles merged.
     pub group_transforms: Vec<Transform>,
     /// What the documentation shows: each link, the tool split into its DH part and its frame
-    /// correction, the frames `T_0_i` (i ≥ 2), and the full chain.
+    /// correction, the frames `T_0_i` (i ≥ 2), and the full chain (frames longer than
+    /// [`SHOWN_TERMS`] and what follows them are left out).
     pub shown: Vec<Named>,
 }
 
@@ -84,13 +88,30 @@ impl Model {
     }
 }
 
-/// The product of `links` with sum angles merged.
+impl Model {
+    /// The full chain (base, links, tool) as shown, if it was short enough to show.
+    pub fn full_chain(&self) -> Option<&Named> {
+        let last_frame = format!("T_0_{}", self.dof);
+        self.shown
+            .iter()
+            .find(|n| n.reference == Reference::Full)
+            .or_else(|| self.shown.iter().find(|n| n.name == last_frame))
+    }
+
+    /// Whether some frames were too long to show.
+    pub fn frames_omitted(&self) -> bool {
+        self.full_chain().is_none()
+    }
+}
+
+/// The product of `links`, sum angles merged after every factor (so a long run of parallel axes
+/// stays one sum angle instead of growing to 2ⁿ terms first).
 pub fn product(links: &[Transform]) -> Transform {
-    let mut t = links
-        .iter()
-        .fold(Transform::identity(), |acc, link| acc.mul(link));
-    t.merge_sum_angles();
-    t
+    links.iter().fold(Transform::identity(), |acc, link| {
+        let mut t = acc.mul(link);
+        t.merge_sum_angles();
+        t
+    })
 }
 
 /// Whether the axes of joints `i` and `i + 1` are parallel (the twist between them is 0 or π).
@@ -167,10 +188,20 @@ fn shown_transforms(
             reference: Reference::Fixed(correction.to_vec()),
         });
     }
-    for end in 2..=dof {
+    // Expanded frames grow with every joint; stop showing them (and the full chain) past a budget so
+    // that a long chain neither floods the docs nor stalls the build.
+    let mut frame = links[0].clone();
+    let mut complete = true;
+    for (end, link) in links.iter().enumerate().skip(1).map(|(i, l)| (i + 1, l)) {
+        frame = frame.mul(link);
+        frame.merge_sum_angles();
+        if frame.term_count() > SHOWN_TERMS {
+            complete = false;
+            break;
+        }
         shown.push(Named {
             name: format!("T_0_{end}"),
-            transform: product(&links[..end]),
+            transform: frame.clone(),
             reference: Reference::Frame(end),
         });
     }
@@ -187,10 +218,8 @@ fn shown_transforms(
         dof.to_string()
     };
     // Without base and tool the full chain is `T_0_N`, already shown.
-    if !description.base.is_empty() || !description.tool.is_empty() {
-        let mut full = base
-            .mul(&product(links))
-            .mul(&Transform::compose(&description.tool));
+    if complete && (!description.base.is_empty() || !description.tool.is_empty()) {
+        let mut full = base.mul(&frame).mul(&Transform::compose(&description.tool));
         full.merge_sum_angles();
         shown.push(Named {
             name: format!("T_{start}_{end}"),

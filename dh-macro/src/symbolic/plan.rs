@@ -144,4 +144,30 @@ mod tests {
         assert!(counts.multiplications <= 50, "{counts:?}");
         assert!(counts.additions <= 30, "{counts:?}");
     }
+
+    #[test]
+    fn parallel_axes_become_one_sum_angle() {
+        let model = Model::new(&test_robots::planar(8));
+        assert_eq!(model.groups, vec![0..8]);
+        let plan = Plan::new(&model);
+        let angles = plan.forward.graph.angles();
+        let counts = plan.forward.counts();
+        // q1, q1+q2, ..., q1+...+q8: one sin_cos each, nothing else
+        assert_eq!(counts.sin_cos, 8, "{angles:?}");
+        assert!(angles.iter().any(|a| a.terms.len() == 8));
+    }
+
+    #[test]
+    fn long_chains_stay_tractable() {
+        let started = std::time::Instant::now();
+        let model = Model::new(&test_robots::snake(16));
+        let plan = Plan::new(&model);
+        assert!(model.frames_omitted());
+        assert_eq!(plan.frames.outputs.len(), 18);
+        assert!(
+            started.elapsed().as_secs_f64() < 5.0,
+            "{:?}",
+            started.elapsed()
+        );
+    }
 }

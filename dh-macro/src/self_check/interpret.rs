@@ -1,0 +1,196 @@
+//! A tiny interpreter for the straight-line code the macro emits, so that the self-check runs the
+//! emitted tokens themselves, not only the graph they were printed from.
+//!
+//! It understands exactly the emitted subset — `let` of a value or of a `(sin, cos)` pair, `f64`
+//! literals, names, `q[i]`, `+ - *`, unary `-`, parentheses, `.sin()`, `.cos()`, `.sin_cos()` — and
+//! evaluates it with Rust's own operator grouping (syn parses it as rustc does) and f64 arithmetic.
+
+use std::collections::HashMap;
+
+use proc_macro2::TokenStream;
+use quote::quote;
+
+/// The parsed statements and output entries of one generated function body.
+pub struct Compiled {
+    statements: Vec<syn::Stmt>,
+    entries: Vec<Vec<syn::Expr>>,
+}
+
+impl Compiled {
+    /// Parses `statements` and each output's entry expressions.
+    pub fn new(statements: &TokenStream, entries: &[[TokenStream; 12]]) -> Result<Self, String> {
+        let block: syn::Block = syn::parse2(quote! { { #statements } }).map_err(unparsable)?;
+        let entries = entries
+            .iter()
+            .map(|output| {
+                output
+                    .iter()
+                    .map(|e| syn::parse2::<syn::Expr>(e.clone()).map_err(unparsable))
+                    .collect::<Result<Vec<_>, _>>()
+            })
+            .collect::<Result<Vec<_>, _>>()?;
+        Ok(Compiled {
+            statements: block.stmts,
+            entries,
+        })
+    }
+
+    /// Runs the body at joint values `q`: the twelve entries of every output.
+    pub fn run(&self, q: &[f64]) -> Result<Vec<[[f64; 4]; 3]>, String> {
+        let mut machine = Machine {
+            q,
+            values: HashMap::new(),
+        };
+        for statement in &self.statements {
+            machine.statement(statement)?;
+        }
+        self.entries
+            .iter()
+            .map(|output| {
+                let mut matrix = [[0.0; 4]; 3];
+                for (n, expression) in output.iter().enumerate() {
+                    matrix[n / 4][n % 4] = machine.eval(expression)?;
+                }
+                Ok(matrix)
+            })
+            .collect()
+    }
+}
+
+fn unparsable(e: syn::Error) -> String {
+    format!("dh-macro generated code that does not parse ({e}); this is a bug in dh-macro")
+}
+
+fn unsupported(what: &str) -> String {
+    format!("dh-macro's self-check met {what} in the generated code; this is a bug in dh-macro")
+}
+
+struct Machine<'a> {
+    q: &'a [f64],
+    values: HashMap<String, f64>,
+}
+
+impl Machine<'_> {
+    fn statement(&mut self, statement: &syn::Stmt) -> Result<(), String> {
+        let syn::Stmt::Local(local) = statement else {
+            return Err(unsupported("a statement that is not `let`"));
+        };
+        let init = local
+            .init
+            .as_ref()
+            .ok_or_else(|| unsupported("a `let` without a value"))?;
+        match &local.pat {
+            syn::Pat::Ident(name) => {
+                let value = self.eval(&init.expr)?;
+                self.values.insert(name.ident.to_string(), value);
+            }
+            syn::Pat::Tuple(pair) if pair.elems.len() == 2 => {
+                let syn::Expr::MethodCall(call) = &*init.expr else {
+                    return Err(unsupported("a tuple `let` that is not `.sin_cos()`"));
+                };
+                if call.method != "sin_cos" || !call.args.is_empty() {
+                    return Err(unsupported("a tuple `let` that is not `.sin_cos()`"));
+                }
+                let (s, c) = self.eval(&call.receiver)?.sin_cos();
+                for (pattern, value) in pair.elems.iter().zip([s, c]) {
+                    let syn::Pat::Ident(name) = pattern else {
+                        return Err(unsupported("a tuple pattern that is not two names"));
+                    };
+                    self.values.insert(name.ident.to_string(), value);
+                }
+            }
+            _ => return Err(unsupported("an unexpected `let` pattern")),
+        }
+        Ok(())
+    }
+
+    fn eval(&self, expression: &syn::Expr) -> Result<f64, String> {
+        match expression {
+            syn::Expr::Lit(literal) => match &literal.lit {
+                syn::Lit::Float(f) => f.base10_parse::<f64>().map_err(|e| e.to_string()),
+                syn::Lit::Int(i) => i.base10_parse::<f64>().map_err(|e| e.to_string()),
+                _ => Err(unsupported("a literal that is not a number")),
+            },
+            syn::Expr::Path(path) => {
+                let name = path
+                    .path
+                    .get_ident()
+                    .ok_or_else(|| unsupported("a path"))?
+                    .to_string();
+                self.values
+                    .get(&name)
+                    .copied()
+                    .ok_or_else(|| unsupported(&format!("`{name}` used before its `let`")))
+            }
+            syn::Expr::Index(index) => {
+                let is_q = matches!(&*index.expr, syn::Expr::Path(p) if p.path.is_ident("q"));
+                let syn::Expr::Lit(syn::ExprLit {
+                    lit: syn::Lit::Int(i),
+                    ..
+                }) = &*index.index
+                else {
+                    return Err(unsupported("an index that is not a literal"));
+                };
+                let i: usize = i.base10_parse().map_err(|e| e.to_string())?;
+                match self.q.get(i) {
+                    Some(&value) if is_q => Ok(value),
+                    _ => Err(unsupported("an index outside `q`")),
+                }
+            }
+            syn::Expr::Binary(binary) => {
+                let (a, b) = (self.eval(&binary.left)?, self.eval(&binary.right)?);
+                match binary.op {
+                    syn::BinOp::Add(_) => Ok(a + b),
+                    syn::BinOp::Sub(_) => Ok(a - b),
+                    syn::BinOp::Mul(_) => Ok(a * b),
+                    _ => Err(unsupported("an operator other than + - *")),
+                }
+            }
+            syn::Expr::Unary(unary) if matches!(unary.op, syn::UnOp::Neg(_)) => {
+                Ok(-self.eval(&unary.expr)?)
+            }
+            syn::Expr::Paren(inner) => self.eval(&inner.expr),
+            syn::Expr::MethodCall(call) if call.args.is_empty() => {
+                let x = self.eval(&call.receiver)?;
+                match call.method.to_string().as_str() {
+                    "sin" => Ok(x.sin()),
+                    "cos" => Ok(x.cos()),
+                    _ => Err(unsupported("a method other than sin/cos")),
+                }
+            }
+            _ => Err(unsupported("an unexpected expression")),
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn evaluates_with_rust_grouping() {
+        let statements = quote! {
+            let (s1, c1) = (q[0] + 0.5).sin_cos();
+            let t0 = 2.0 * s1 - c1 * q[1];
+        };
+        let entries: [TokenStream; 12] = std::array::from_fn(|n| match n {
+            0 => quote! { t0 - 1.0 - 2.0 },
+            1 => quote! { -(t0 + 1.0) * 3.0 },
+            _ => quote! { 0.0 },
+        });
+        let compiled = Compiled::new(&statements, &[entries]).unwrap();
+        let q = [0.25_f64, 4.0];
+        let (s, c) = (q[0] + 0.5).sin_cos();
+        let t0 = 2.0 * s - c * q[1];
+        let out = compiled.run(&q).unwrap();
+        assert_eq!(out[0][0][0], t0 - 1.0 - 2.0);
+        assert_eq!(out[0][0][1], -(t0 + 1.0) * 3.0);
+    }
+
+    #[test]
+    fn anything_else_is_refused() {
+        let entries: [TokenStream; 12] = std::array::from_fn(|_| quote! { x / 2.0 });
+        let compiled = Compiled::new(&quote! { let x = 1.0; }, &[entries]).unwrap();
+        assert!(compiled.run(&[]).unwrap_err().contains("operator"));
+    }
+}
