@@ -104,6 +104,15 @@ fn m20ia_chain_equals_rs_opw_published_parameters() {
     );
 }
 
+#[test]
+fn puma560_chain_equals_its_opw_transcription() {
+    let opw = OpwPeer::puma560();
+    assert_agree(
+        "PUMA 560 vs rs-opw",
+        worst_against("puma560.yaml", 7, |q| opw.forward(q)),
+    );
+}
+
 /// The pose conversion the inverse benchmark uses: rs-opw, given our tool pose, finds the joint
 /// vector it came from (modulo 2π, which is how rs-opw reports joints).
 #[test]
@@ -112,6 +121,7 @@ fn rs_opw_inverse_recovers_our_joints() {
         ("kr210.yaml", OpwPeer::kr210()),
         ("irb2400.yaml", OpwPeer::irb2400()),
         ("m20ia.yaml", OpwPeer::m20ia()),
+        ("puma560.yaml", OpwPeer::puma560()),
     ] {
         let description = load(file);
         let chain = chain_of(&description);

@@ -56,6 +56,27 @@ impl OpwPeer {
         Self::new(Parameters::fanuc_m20ia(), Isometry3::identity())
     }
 
+    /// The PUMA 560 of `robots/puma560.yaml` (Corke's standard-convention table) in OPW form. rs-opw
+    /// ships no PUMA; these parameters are our own transcription of the same table (the lateral
+    /// shoulder offset is b, the elbow offset a2), so agreement checks the two models, not the source.
+    /// Its flange frame is our tool frame.
+    pub fn puma560() -> Self {
+        use std::f64::consts::FRAC_PI_2;
+        let parameters = Parameters {
+            a1: 0.0,
+            a2: 0.0203,
+            b: -0.15005,
+            c1: 0.672,
+            c2: 0.4318,
+            c3: 0.4318,
+            c4: 0.0,
+            offsets: [0.0, -FRAC_PI_2, FRAC_PI_2, 0.0, 0.0, 0.0],
+            sign_corrections: [1, -1, -1, 1, -1, 1],
+            ..Parameters::new()
+        };
+        Self::new(parameters, Isometry3::identity())
+    }
+
     fn new(parameters: Parameters, tool_to_flange: Isometry3<f64>) -> Self {
         OpwPeer {
             kinematics: OPWKinematics::new(parameters),
