@@ -236,10 +236,41 @@ fn summary(robot: &dyn Robot, waypoints: &[Waypoint], steps: &[Step]) -> String 
     let _ = writeln!(
         text,
         "the first solution jumps by more than {BRANCH_JUMP} rad between consecutive poses {switches} \
-         times; inverse_nearest's largest step is {:.3} rad",
-        nearest_step.iter().fold(0.0, |a: f64, &b| a.max(b))
+         times"
     );
+    if let Some((k, step)) = largest_step(steps) {
+        let _ = writeln!(
+            text,
+            "inverse_nearest's largest step is {step:.3} rad, at pose {k} ({}): {}",
+            waypoints[k].segment,
+            if steps[k - 1]
+                .nearest
+                .get(4)
+                .is_some_and(|q5| q5.sin().abs() < 1e-3)
+            {
+                "leaving the wrist singularity (q5 = 0) the previous pose sat on, where only \
+                 q4 + q6 is determined, so q4 and q6 must turn to the direction the wrist bends in"
+            } else {
+                "a fast part of the path"
+            }
+        );
+    }
     text
+}
+
+/// The pose (index ≥ 1) where inverse_nearest moved one joint furthest, and that step.
+fn largest_step(steps: &[Step]) -> Option<(usize, f64)> {
+    (1..steps.len())
+        .map(|k| {
+            let step = steps[k]
+                .nearest
+                .iter()
+                .zip(&steps[k - 1].nearest)
+                .map(|(a, b)| (a - b).abs())
+                .fold(0.0, f64::max);
+            (k, step)
+        })
+        .max_by(|a, b| a.1.total_cmp(&b.1))
 }
 
 /// A joint step (radians) no planner at 100 Hz would ask for: a change of branch.
@@ -267,22 +298,12 @@ fn trajectory_csv(robot: &dyn Robot, waypoints: &[Waypoint], steps: &[Step]) -> 
     for (i, (w, s)) in waypoints.iter().zip(steps).enumerate() {
         let p = w.pose.translation.vector;
         let q = w.pose.rotation.coords;
-        let _ = write!(
-            csv,
-            "{i},{:.2},{},{},{},{},{},{},{},{},{}",
-            w.time,
-            w.stage.label(),
-            w.segment,
-            p.x,
-            p.y,
-            p.z,
-            q.x,
-            q.y,
-            q.z,
-            q.w
-        );
+        let _ = write!(csv, "{i},{:.2},{},{}", w.time, w.stage.label(), w.segment);
+        for v in [p.x, p.y, p.z, q.x, q.y, q.z, q.w] {
+            let _ = write!(csv, ",{}", output::csv_number(v));
+        }
         for v in &s.nearest {
-            let _ = write!(csv, ",{v}");
+            let _ = write!(csv, ",{}", output::csv_number(*v));
         }
         let _ = write!(
             csv,
@@ -290,7 +311,7 @@ fn trajectory_csv(robot: &dyn Robot, waypoints: &[Waypoint], steps: &[Step]) -> 
             s.position_error, s.orientation_error, s.wrist_error
         );
         for v in &s.first {
-            let _ = write!(csv, ",{v}");
+            let _ = write!(csv, ",{}", output::csv_number(*v));
         }
         csv.push('\n');
     }
@@ -360,6 +381,6 @@ fn draw_arm(
         path,
         &snapshots,
         &end_effector,
-        &[("shelf slot", shelf), ("bin", bin)],
+        &[("shelf slot", shelf), ("drop over the bin", bin)],
     )
 }

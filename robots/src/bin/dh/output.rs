@@ -150,3 +150,13 @@ pub fn clean(v: f64) -> f64 {
 pub fn sci(v: f64) -> String {
     format!("{v:.1e}")
 }
+
+/// A number for a CSV file: the shortest text that reads back to the same `f64`, in scientific
+/// notation when it is tiny or huge (Rust's `{}` would spell out `0.000000000000000060`).
+pub fn csv_number(v: f64) -> String {
+    if v == 0.0 || (1e-4..1e15).contains(&v.abs()) {
+        format!("{v}")
+    } else {
+        format!("{v:e}")
+    }
+}

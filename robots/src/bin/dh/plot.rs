@@ -103,19 +103,28 @@ fn draw_joint_panel(
         .light_line_style(WHITE.mix(0.0))
         .draw()
         .map_err(|e| fail(&e))?;
-    for &(t, label) in stages {
-        chart
-            .draw_series(DashedLineSeries::new(
-                [(t, low), (t, high)],
-                4,
-                4,
-                BLACK.mix(0.4).stroke_width(1),
-            ))
-            .map_err(|e| fail(&e))?;
+    for (i, &(t, label)) in stages.iter().enumerate() {
+        if t > 0.0 {
+            chart
+                .draw_series(DashedLineSeries::new(
+                    [(t, low), (t, high)],
+                    4,
+                    4,
+                    BLACK.mix(0.4).stroke_width(1),
+                ))
+                .map_err(|e| fail(&e))?;
+        }
+        // The label sits in the middle of its stage (stage A is a single pose: at its left edge).
+        let end = stages.get(i + 1).map_or(t_end, |s| s.0);
+        let middle = if end - t < 0.05 * t_end {
+            t
+        } else {
+            0.5 * (t + end)
+        };
         chart
             .draw_series([Text::new(
-                label.to_string(),
-                (t, high),
+                format!("stage {label}"),
+                (middle, high),
                 ("sans-serif", 14).into_font(),
             )])
             .map_err(|e| fail(&e))?;
@@ -134,7 +143,7 @@ fn draw_joint_panel(
     }
     chart
         .configure_series_labels()
-        .position(SeriesLabelPosition::UpperRight)
+        .position(SeriesLabelPosition::Coordinate(70, 110))
         .background_style(WHITE.mix(0.85))
         .border_style(BLACK.mix(0.5))
         .draw()
@@ -142,8 +151,12 @@ fn draw_joint_panel(
     Ok(())
 }
 
-/// Draws `arm.svg`: side view (x–z) and top view (x–y) of every snapshot, the end-effector path in
-/// grey, and the labelled `places` (shelf slot, bin).
+/// Draws `arm.svg`: side view and top view (x–y) of every snapshot, the end-effector path in grey,
+/// and the labelled `places` (shelf slot, bin).
+///
+/// The side view looks at each figure in its own vertical plane, the one through axis 1 and the
+/// tool: horizontal distance from axis 1 against height. An x–z projection would flatten the arm
+/// once joint 1 has turned it towards the bin.
 pub fn arm_svg(
     path: &Path,
     snapshots: &[ArmSnapshot],
@@ -154,35 +167,60 @@ pub fn arm_svg(
     let root = SVGBackend::new(path, (1200, 560)).into_drawing_area();
     root.fill(&WHITE).map_err(|e| fail(&e))?;
     let (side, top) = root.split_horizontally(600);
-    let all = snapshots
+    let top_view = |p: &Point3<f64>| (p.x, p.y);
+    let side_views: Vec<Box<dyn Fn(&Point3<f64>) -> (f64, f64)>> = snapshots
         .iter()
-        .flat_map(|s| s.points.iter())
-        .chain(end_effector)
-        .chain(places.iter().map(|(_, p)| p));
-    let (mut lo, mut hi) = (Point3::<f64>::origin(), Point3::<f64>::origin());
-    for p in all {
-        for k in 0..3 {
-            lo[k] = lo[k].min(p[k]);
-            hi[k] = hi[k].max(p[k]);
-        }
-    }
-    // One scale for both axes of a view, so the arm is not distorted.
-    let span = (0..3).map(|k| hi[k] - lo[k]).fold(0.0, f64::max) + 0.4;
-    let range = |k: usize| {
-        let centre = 0.5 * (lo[k] + hi[k]);
-        (centre - 0.5 * span)..(centre + 0.5 * span)
-    };
-    let views = [
-        (&side, "side view (x–z)", 0usize, 2usize, "x (m)", "z (m)"),
-        (&top, "top view (x–y)", 0, 1, "x (m)", "y (m)"),
+        .map(|s| {
+            let tool = s.points.last().copied().unwrap_or_else(Point3::origin);
+            let azimuth = tool.y.atan2(tool.x);
+            let (sin, cos) = azimuth.sin_cos();
+            Box::new(move |p: &Point3<f64>| (p.x * cos + p.y * sin, p.z)) as Box<dyn Fn(&_) -> _>
+        })
+        .collect();
+    let radial = |p: &Point3<f64>| (p.x.hypot(p.y), p.z);
+    let views: [(
+        &DrawingArea<SVGBackend<'_>, Shift>,
+        &str,
+        &str,
+        &str,
+        SeriesLabelPosition,
+    ); 2] = [
+        (
+            &side,
+            "side view, each figure in its own vertical plane through axis 1",
+            "horizontal distance from axis 1 (m)",
+            "z (m)",
+            SeriesLabelPosition::UpperLeft,
+        ),
+        (
+            &top,
+            "top view",
+            "x (m)",
+            "y (m)",
+            SeriesLabelPosition::Coordinate(170, 190),
+        ),
     ];
-    for (area, title, a, b, a_label, b_label) in views {
+    for (v, (area, title, a_label, b_label, legend)) in views.into_iter().enumerate() {
+        let project = |i: Option<usize>, p: &Point3<f64>| match (v, i) {
+            (0, Some(i)) => side_views[i](p),
+            (0, None) => radial(p),
+            _ => top_view(p),
+        };
+        let points: Vec<(f64, f64)> = snapshots
+            .iter()
+            .enumerate()
+            .flat_map(|(i, s)| s.points.iter().map(move |p| (i, p)))
+            .map(|(i, p)| project(Some(i), p))
+            .chain(end_effector.iter().map(|p| project(None, p)))
+            .chain(places.iter().map(|(_, p)| project(None, p)))
+            .collect();
+        let (x_range, y_range) = square_ranges(&points);
         let mut chart = ChartBuilder::on(area)
-            .caption(title, ("sans-serif", 18))
+            .caption(title, ("sans-serif", 16))
             .margin(12)
             .x_label_area_size(36)
             .y_label_area_size(48)
-            .build_cartesian_2d(range(a), range(b))
+            .build_cartesian_2d(x_range, y_range)
             .map_err(|e| fail(&e))?;
         chart
             .configure_mesh()
@@ -193,7 +231,7 @@ pub fn arm_svg(
             .map_err(|e| fail(&e))?;
         chart
             .draw_series(LineSeries::new(
-                end_effector.iter().map(|p| (p[a], p[b])),
+                end_effector.iter().map(|p| project(None, p)),
                 RGBColor(150, 150, 150).stroke_width(1),
             ))
             .map_err(|e| fail(&e))?
@@ -208,7 +246,7 @@ pub fn arm_svg(
             let style = colour(i).stroke_width(3);
             chart
                 .draw_series(LineSeries::new(
-                    snapshot.points.iter().map(|p| (p[a], p[b])),
+                    snapshot.points.iter().map(|p| project(Some(i), p)),
                     style,
                 ))
                 .map_err(|e| fail(&e))?
@@ -219,20 +257,20 @@ pub fn arm_svg(
                     snapshot
                         .points
                         .iter()
-                        .map(|p| Circle::new((p[a], p[b]), 3, colour(i).filled())),
+                        .map(|p| Circle::new(project(Some(i), p), 3, colour(i).filled())),
                 )
                 .map_err(|e| fail(&e))?;
         }
         for (label, p) in places {
             chart
-                .draw_series([EmptyElement::at((p[a], p[b]))
+                .draw_series([EmptyElement::at(project(None, p))
                     + Cross::new((0, 0), 6, BLACK.stroke_width(2))
                     + Text::new(label.to_string(), (8, -4), ("sans-serif", 14).into_font())])
                 .map_err(|e| fail(&e))?;
         }
         chart
             .configure_series_labels()
-            .position(SeriesLabelPosition::LowerRight)
+            .position(legend)
             .background_style(WHITE.mix(0.85))
             .border_style(BLACK.mix(0.5))
             .draw()
@@ -240,4 +278,21 @@ pub fn arm_svg(
     }
     root.present().map_err(|e| fail(&e))?;
     Ok(())
+}
+
+/// Axis ranges around `points` with the same length per metre on both axes (the views are square),
+/// so the arm is not distorted.
+fn square_ranges(points: &[(f64, f64)]) -> (std::ops::Range<f64>, std::ops::Range<f64>) {
+    let (mut lo, mut hi) = ((0.0f64, 0.0f64), (0.0f64, 0.0f64));
+    for &(x, y) in points {
+        lo = (lo.0.min(x), lo.1.min(y));
+        hi = (hi.0.max(x), hi.1.max(y));
+    }
+    // Room around the figures for the place labels.
+    let span = (hi.0 - lo.0).max(hi.1 - lo.1) + 0.8;
+    let around = |a: f64, b: f64| {
+        let centre = 0.5 * (a + b);
+        (centre - 0.5 * span)..(centre + 0.5 * span)
+    };
+    (around(lo.0, hi.0), around(lo.1, hi.1))
 }

@@ -74,7 +74,7 @@ pub fn run(robot: &str, poses: &Path, out: Option<&Path>) -> Result<ExitCode, Cl
                 worst_orientation = worst_orientation.max(orientation);
                 current.copy_from_slice(&solution);
                 for v in &solution {
-                    let _ = write!(csv, ",{v}");
+                    let _ = write!(csv, ",{}", output::csv_number(*v));
                 }
                 csv.push_str(",\n");
             }
