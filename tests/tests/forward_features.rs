@@ -1,0 +1,67 @@
+//! The generated code of an arm that exercises every feature of the symbolic engine
+//! (`forward_features.yaml`), held against the numeric chain: forward, frames and link transforms.
+
+use dh_runtime::pose::pose_error;
+use dh_runtime::rng::SplitMix64;
+use dh_runtime::{check, Chain, ForwardKinematics};
+
+/// The feature test arm.
+#[derive(dh_macro::Kinematics)]
+#[dh(file = "tests/forward_features.yaml")]
+struct Features;
+
+#[test]
+fn forward_matches_the_chain() {
+    let chain = Chain::new(&Features::DESCRIPTION);
+    let report = check::forward(&Features, &chain, 100_000, 3).unwrap();
+    println!("{report}");
+    assert!(report.within(1e-14, 1e-14), "{report}");
+}
+
+#[test]
+fn frames_and_links_match_the_chain() {
+    let chain = Chain::new(&Features::DESCRIPTION);
+    let mut rng = SplitMix64::new(11);
+    for _ in 0..10_000 {
+        let q: [f64; 5] = check::random_joints(&chain, &mut rng).unwrap();
+        for (generated, reference) in Features::frames(&q).iter().zip(chain.frames(&q).unwrap()) {
+            let (p, o) = pose_error(generated, &reference);
+            assert!(
+                p <= 1e-14 && o <= 1e-14,
+                "frame at {q:?}: {p:e} m, {o:e} rad"
+            );
+        }
+        for (i, generated) in Features::link_transforms(&q).iter().enumerate() {
+            let (p, o) = pose_error(generated, &chain.link_transform(i, q[i]).unwrap());
+            assert!(
+                p <= 1e-14 && o <= 1e-14,
+                "link {i} at {q:?}: {p:e} m, {o:e} rad"
+            );
+        }
+    }
+}
+
+#[test]
+fn symbolic_forms_keep_what_they_should() {
+    let text = Features::SYMBOLIC_TEXT;
+    // anti-parallel axes 2 and 3 (alpha_2 = pi) share one difference angle in the frames
+    assert!(text.contains("q2 - q3"), "{text}");
+    // the non-right-angle offset stays inside the angle; the -pi/2 one does not
+    assert!(
+        text.contains("sin(q2 + 0.3)") || text.contains("cos(q2 + 0.3)"),
+        "{text}"
+    );
+    assert!(!text.contains("1.5707963267948966"), "{text}");
+    // the prismatic variable with its sign
+    assert!(
+        text.contains("-q4 + 0.2") || text.contains("0.2 - q4"),
+        "{text}"
+    );
+    assert!(Features::GENERATED_SOURCE.contains("q[3]"));
+    // the last frame is the tool pose (computed in another association order, so to rounding)
+    let (p, o) = pose_error(
+        &Features.forward(&[0.1; 5]),
+        &Features::frames(&[0.1; 5])[6],
+    );
+    assert!(p <= 1e-15 && o <= 1e-15, "{p:e} m, {o:e} rad");
+}
