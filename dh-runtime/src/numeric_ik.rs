@@ -124,7 +124,14 @@ pub fn inverse_nearest<const N: usize>(
     check_joints(current)?;
     let mut q = *current;
     let mut work = StackWork::<N>::new();
-    solve(chain, pose, &mut q, &mut work.as_work(), options)?;
+    solve(
+        chain,
+        pose,
+        &mut q,
+        &mut work.as_work(),
+        options,
+        Patience::Full,
+    )?;
     Ok(q)
 }
 
@@ -159,7 +166,14 @@ pub fn inverse<const N: usize>(
             let (lower, upper) = sample_range(joint);
             *value = rng.uniform(lower, upper);
         }
-        match solve(chain, pose, &mut q, &mut work.as_work(), options) {
+        match solve(
+            chain,
+            pose,
+            &mut q,
+            &mut work.as_work(),
+            options,
+            Patience::GiveUpOnStall,
+        ) {
             Ok(_) => {
                 for (value, joint) in q.iter_mut().zip(joints.iter()) {
                     if is_unlimited_revolute(joint.kind, joint.limits) {
@@ -218,7 +232,7 @@ impl Chain {
             columns: &mut columns,
             free: &mut free,
         };
-        solve(self, pose, &mut q, &mut work, options)?;
+        solve(self, pose, &mut q, &mut work, options, Patience::Full)?;
         Ok(q)
     }
 }
@@ -294,6 +308,23 @@ impl PoseError {
     }
 }
 
+/// Whether a descent runs to `max_iterations`, or stops early once it stalls.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Patience {
+    /// For a seed the caller chose (`inverse_nearest`): slow progress is still progress.
+    Full,
+    /// For one of many generated seeds (`inverse`): a descent that no longer halves its error every
+    /// [`STALL_WINDOW`] iterations is stuck (typically at a limit) and the time is better spent on
+    /// the next seed.
+    GiveUpOnStall,
+}
+
+/// Iterations between two stall checks.
+const STALL_WINDOW: usize = 10;
+
+/// A descent whose cost over a window fell to no less than this fraction has stalled.
+const STALL_RATIO: f64 = 0.5;
+
 /// Iterates `q` (already of the chain's length) towards `target`; on success `q` holds the solution.
 fn solve(
     chain: &Chain,
@@ -301,6 +332,7 @@ fn solve(
     q: &mut [f64],
     work: &mut Work<'_>,
     options: &NumericIkOptions,
+    patience: Patience,
 ) -> Result<usize, IkError> {
     let joints = &chain.description().joints;
     for (value, joint) in q.iter_mut().zip(joints.iter()) {
@@ -311,12 +343,17 @@ fn solve(
     let mut error = PoseError::new(target, &pose, options);
     let mut damping = options.initial_damping.max(MIN_DAMPING);
     let mut iterations = 0;
+    let mut window_start_cost = error.cost();
     loop {
         if error.converged(options) {
             polish(chain, target, q, work, options, error);
             return Ok(iterations);
         }
-        if iterations >= options.max_iterations || damping > MAX_DAMPING {
+        let stalled = patience == Patience::GiveUpOnStall
+            && iterations > 0
+            && iterations % STALL_WINDOW == 0
+            && error.cost() > STALL_RATIO * std::mem::replace(&mut window_start_cost, error.cost());
+        if stalled || iterations >= options.max_iterations || damping > MAX_DAMPING {
             return Err(IkError::NoConvergence {
                 iterations,
                 residual: error.position + error.orientation,
