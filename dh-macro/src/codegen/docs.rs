@@ -1,7 +1,7 @@
 //! The rustdoc of the generated items: what each one is, with the simplified symbolic matrices.
 
 use crate::symbolic::graph::Counts;
-use crate::symbolic::model::{Named, SHOWN_TERMS};
+use crate::symbolic::model::{Named, Reference, SHOWN_TERMS};
 use crate::symbolic::render::text_matrix;
 
 /// A ```` ```text ```` block of matrices.
@@ -11,23 +11,17 @@ fn block(matrices: &[&Named]) -> String {
 }
 
 fn is_frame(named: &Named) -> bool {
-    named.name.starts_with("T_0_") || named.name.starts_with("T_base_")
+    matches!(named.reference, Reference::Frame(_) | Reference::Full)
 }
 
-/// The per-link matrices: every shown transform that is not a frame or the full chain.
+/// The per-link matrices: each DH row, the base, the tool's DH part and its frame correction.
 pub fn links(shown: &[Named]) -> Vec<&Named> {
-    shown
-        .iter()
-        .filter(|n| !is_frame(n) || n.name == "T_0_1")
-        .collect()
+    shown.iter().filter(|n| !is_frame(n)).collect()
 }
 
 /// The cumulative frames and the full chain.
 pub fn frames(shown: &[Named]) -> Vec<&Named> {
-    shown
-        .iter()
-        .filter(|n| is_frame(n) && n.name != "T_0_1" && n.name != "T_base_0")
-        .collect()
+    shown.iter().filter(|n| is_frame(n)).collect()
 }
 
 /// Doc of the inherent `impl` block.
@@ -47,8 +41,10 @@ pub fn overview(robot: &str, file: &str, counts: &Counts) -> String {
 pub fn link_transforms(shown: &[Named]) -> String {
     format!(
         "The transform of every DH row at joint values `q`: element `i` maps frame `i + 1` into \
-         frame `i`.\n\nThe simplified link matrices (`T_G_tool` is the fixed re-orientation from the DH \
-         gripper frame to the tool frame):\n\n{}",
+         frame `i`.\n\nThe simplified link matrices. After them come the file's fixed transforms: \
+         `T_base_0` (the base), `T_N_G` (the tool up to its last translation: the DH gripper row) and \
+         `T_G_tool` (the rotations after it: the re-orientation from the DH gripper frame to the tool \
+         frame), where the file has them:\n\n{}",
         block(&links(shown))
     )
 }
