@@ -54,14 +54,8 @@ pub fn run(robot: &str, samples: usize, seed: u64, json: bool) -> Result<ExitCod
     } else {
         print_text(robot, forward.as_ref(), inverse.as_ref());
     }
-    let failed = inverse
-        .as_ref()
-        .is_some_and(|i| i.errors > 0 || i.outside_limits > 0);
-    if failed {
-        return Err(CliError::Failed(format!(
-            "`{}`: inverse kinematics failed on some reachable poses (see above)",
-            robot.name()
-        )));
+    if let Some(problem) = problem(robot, forward.as_ref(), inverse.as_ref()) {
+        return Err(CliError::Failed(format!("`{}`: {problem}", robot.name())));
     }
     Ok(ExitCode::SUCCESS)
 }
@@ -112,6 +106,28 @@ fn print_text(robot: &dyn Robot, forward: Option<&ForwardCheck>, inverse: Option
         }
         None => println!("inverse: none (the description says `ik: none`)"),
     }
+}
+
+/// Bound on the forward and reproduction errors for the check to pass (metres, radians).
+const TOLERANCE: f64 = 1e-9;
+
+/// What makes the check fail: an error beyond [`TOLERANCE`], a solution outside the limits, or, for
+/// closed-form IK (which must find every solution), a missed source vector or an error.
+fn problem(
+    robot: &dyn Robot,
+    forward: Option<&ForwardCheck>,
+    inverse: Option<&InverseCheck>,
+) -> Option<&'static str> {
+    if forward.is_some_and(|f| f.worst_position.max(f.worst_orientation) > TOLERANCE) {
+        return Some("forward kinematics differ from the numeric chain (see above)");
+    }
+    let i = inverse?;
+    if i.worst_position.max(i.worst_orientation) > TOLERANCE || i.outside_limits > 0 {
+        return Some("some IK solutions do not reproduce their pose or break a limit (see above)");
+    }
+    let closed = robot.description().ik == IkMode::Closed;
+    (closed && (i.misses > 0 || i.errors > 0 || i.nearest_misses > 0))
+        .then_some("closed-form IK missed solutions of reachable poses (see above)")
 }
 
 /// `closed-form` or `numeric`.

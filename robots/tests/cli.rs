@@ -1,0 +1,468 @@
+//! The `dh` command-line tool, run as a user runs it: every subcommand on real inputs, the numbers
+//! checked against the numeric chain of the robot's own YAML description.
+
+use std::path::PathBuf;
+
+use assert_cmd::Command;
+use dh_runtime::nalgebra::{Isometry3, Quaternion, Translation3, UnitQuaternion};
+use dh_runtime::{Chain, Description};
+use serde_json::Value;
+
+fn dh() -> Command {
+    Command::cargo_bin("dh").expect("the dh binary is built for the tests")
+}
+
+/// Runs `dh args…`, expecting success, and returns standard output.
+fn run_ok(args: &[&str]) -> String {
+    let output = dh().args(args).output().expect("dh runs");
+    assert!(
+        output.status.success(),
+        "dh {args:?} failed: {}",
+        String::from_utf8_lossy(&output.stderr)
+    );
+    String::from_utf8(output.stdout).expect("UTF-8 output")
+}
+
+/// Runs `dh args…`, expecting failure, and returns standard error.
+fn run_err(args: &[&str]) -> String {
+    let output = dh().args(args).output().expect("dh runs");
+    assert!(!output.status.success(), "dh {args:?} should fail");
+    let stderr = String::from_utf8(output.stderr).expect("UTF-8 output");
+    assert!(
+        !stderr.contains("panicked"),
+        "dh {args:?} panicked: {stderr}"
+    );
+    stderr
+}
+
+fn json(text: &str) -> Value {
+    serde_json::from_str(text).unwrap_or_else(|e| panic!("not JSON ({e}): {text}"))
+}
+
+fn kr210_chain() -> Chain {
+    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/kr210.yaml");
+    Chain::new(&Description::from_file(path).expect("kr210.yaml loads"))
+}
+
+/// The pose in a JSON answer (`position`, `quaternion` x y z w).
+fn pose_of(value: &Value) -> Isometry3<f64> {
+    let f = |v: &Value| v.as_f64().expect("a number");
+    let (p, q) = (&value["position"], &value["quaternion"]);
+    Isometry3::from_parts(
+        Translation3::new(f(&p["x"]), f(&p["y"]), f(&p["z"])),
+        UnitQuaternion::from_quaternion(Quaternion::new(
+            f(&q["w"]),
+            f(&q["x"]),
+            f(&q["y"]),
+            f(&q["z"]),
+        )),
+    )
+}
+
+fn joints_of(value: &Value) -> Vec<f64> {
+    value
+        .as_array()
+        .expect("an array of joint values")
+        .iter()
+        .map(|v| v.as_f64().expect("a number"))
+        .collect()
+}
+
+fn max_difference(a: &[f64], b: &[f64]) -> f64 {
+    assert_eq!(a.len(), b.len());
+    a.iter()
+        .zip(b)
+        .map(|(x, y)| (x - y).abs())
+        .fold(0.0, f64::max)
+}
+
+/// x y z qx qy qz qw of a pose, as command-line arguments.
+fn pose_args(pose: &Isometry3<f64>) -> Vec<String> {
+    let (p, q) = (pose.translation.vector, pose.rotation.coords);
+    [p.x, p.y, p.z, q.x, q.y, q.z, q.w]
+        .iter()
+        .map(|v| format!("{v:.17}"))
+        .collect()
+}
+
+/// A fresh directory under the system's temporary directory.
+fn temp_dir(name: &str) -> PathBuf {
+    let dir = std::env::temp_dir().join(format!("dh-cli-{}-{name}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).expect("temp dir");
+    dir
+}
+
+const Q: [f64; 6] = [0.4, 0.3, -0.5, 1.2, 0.7, -0.9];
+
+#[test]
+fn robots_lists_every_built_in_robot() {
+    let out = run_ok(&["robots"]);
+    for (name, dof) in [("kr210", 6), ("puma560", 6), ("iiwa14", 7), ("stanford", 6)] {
+        let line = out
+            .lines()
+            .find(|l| l.starts_with(name))
+            .unwrap_or_else(|| panic!("{name} missing from:\n{out}"));
+        assert!(line.contains(&format!(" {dof} ")), "{line}");
+    }
+    assert!(out.contains("KUKA KR210"));
+}
+
+#[test]
+fn fk_of_zero_is_the_kr210_zero_pose() {
+    let out = json(&run_ok(&[
+        "fk", "kr210", "0", "0", "0", "0", "0", "0", "--json",
+    ]));
+    let pose = pose_of(&out["pose"]);
+    let chain = kr210_chain().end_pose(&[0.0; 6]).unwrap();
+    assert!((pose.translation.vector - chain.translation.vector).norm() < 1e-12);
+    assert!((pose.translation.x - 2.153).abs() < 1e-12);
+    assert!(pose.translation.y.abs() < 1e-12);
+    assert!((pose.translation.z - 1.946).abs() < 1e-12);
+    assert!(pose.rotation.angle() < 1e-12);
+    assert_eq!(
+        out["pose"]["matrix"][0][3].as_f64(),
+        Some(pose.translation.x)
+    );
+}
+
+#[test]
+fn fk_matches_the_chain_in_text_and_in_degrees() {
+    let chain = kr210_chain().end_pose(&Q).unwrap();
+    let degrees: Vec<String> = Q.iter().map(|v| format!("{}", v.to_degrees())).collect();
+    let mut args = vec!["fk", "kr210", "--deg", "--json"];
+    args.extend(degrees.iter().map(String::as_str));
+    let pose = pose_of(&json(&run_ok(&args))["pose"]);
+    assert!((pose.translation.vector - chain.translation.vector).norm() < 1e-12);
+    assert!(pose.rotation.angle_to(&chain.rotation) < 1e-12);
+
+    let text = run_ok(&["fk", "kr210", "0", "0", "0", "0", "0", "0"]);
+    assert!(text.contains("x   2.153000"), "{text}");
+    assert!(text.contains("z   1.946000"), "{text}");
+    assert!(text.contains("quaternion"));
+    assert!(text.contains("matrix"));
+}
+
+#[test]
+fn fk_rejects_bad_input_with_a_message() {
+    let e = run_err(&["fk", "kr210", "0", "0", "0"]);
+    assert!(e.contains("expected 6 joint values, found 3"), "{e}");
+    let e = run_err(&["fk", "kr2100", "0"]);
+    assert!(e.contains("unknown robot `kr2100`"), "{e}");
+    assert!(e.contains("kr210"), "{e}");
+    let e = run_err(&["fk", "kr210", "0", "0", "0", "0", "0", "x"]);
+    assert!(e.contains("invalid value 'x'"), "{e}");
+    let e = run_err(&["fk", "kr210", "0", "0", "0", "0", "0", "NaN"]);
+    assert!(e.contains("joint 6 is not a finite number"), "{e}");
+}
+
+#[test]
+fn ik_lists_every_solution_and_picks_the_nearest() {
+    let chain = kr210_chain();
+    let pose = chain.end_pose(&Q).unwrap();
+    let mut args: Vec<String> = ["ik", "kr210", "--json", "--pose"]
+        .map(String::from)
+        .to_vec();
+    args.extend(pose_args(&pose));
+    args.push("--nearest".into());
+    args.extend(Q.iter().map(|v| format!("{}", v + 0.01)));
+    let args: Vec<&str> = args.iter().map(String::as_str).collect();
+    let out = json(&run_ok(&args));
+
+    let solutions = out["solutions"].as_array().expect("solutions");
+    assert!(solutions.len() >= 8, "{} solutions", solutions.len());
+    let mut found = false;
+    for s in solutions {
+        let q = joints_of(&s["joints"]);
+        found |= max_difference(&q, &Q) < 1e-9;
+        let reached = chain.end_pose(&q).unwrap();
+        assert!((reached.translation.vector - pose.translation.vector).norm() < 1e-9);
+        assert!(s["position_error"].as_f64().unwrap() < 1e-9);
+        assert!(s["orientation_error"].as_f64().unwrap() < 1e-9);
+        let wrist = s["branch"]["wrist"].as_str().unwrap();
+        assert_eq!(wrist == "flip", q[4] < 0.0);
+    }
+    assert!(found, "the source joints are among the solutions");
+    let nearest = joints_of(&out["nearest"]["joints"]);
+    assert!(max_difference(&nearest, &Q) < 1e-9, "{nearest:?}");
+    assert_eq!(out["nearest"]["branch"]["shoulder"], "front");
+    assert_eq!(out["nearest"]["branch"]["elbow"], "up");
+}
+
+#[test]
+fn ik_branches_of_the_four_arm_configurations() {
+    // A pose in front of the arm, gripper level: front and back shoulder, each elbow up (within the
+    // KR210's limits), each wrist flipped and not.
+    let out = run_ok(&["ik", "kr210", "--rpy", "2.0", "0.4", "1.25", "0", "0", "0"]);
+    assert!(out.contains("16 solutions"), "{out}");
+    for branch in [
+        "front    up    flip",
+        "front    up    no-flip",
+        "back     up    flip",
+    ] {
+        assert!(out.contains(branch), "{branch} missing from:\n{out}");
+    }
+}
+
+#[test]
+fn ik_rpy_and_quaternion_forms_agree() {
+    let by_rpy = json(&run_ok(&[
+        "ik", "kr210", "--json", "--rpy", "1.8", "0.2", "1.5", "0", "0", "0.5",
+    ]));
+    let q = UnitQuaternion::from_euler_angles(0.0, 0.0, 0.5);
+    let by_quaternion = json(&run_ok(&[
+        "ik",
+        "kr210",
+        "--json",
+        "--pose",
+        "1.8",
+        "0.2",
+        "1.5",
+        &q.i.to_string(),
+        &q.j.to_string(),
+        &q.k.to_string(),
+        &q.w.to_string(),
+    ]));
+    let (a, b) = (
+        by_rpy["solutions"].as_array().unwrap(),
+        by_quaternion["solutions"].as_array().unwrap(),
+    );
+    assert!(!a.is_empty());
+    assert_eq!(a.len(), b.len());
+    for (a, b) in a.iter().zip(b) {
+        assert!(max_difference(&joints_of(&a["joints"]), &joints_of(&b["joints"])) < 1e-12);
+        assert_eq!(a["branch"], b["branch"]);
+    }
+}
+
+#[test]
+fn ik_reports_unreachable_and_invalid_poses() {
+    let e = run_err(&["ik", "kr210", "--pose", "9", "0", "1", "0", "0", "0", "1"]);
+    assert!(e.contains("unreachable"), "{e}");
+    let e = run_err(&["ik", "kr210", "--pose", "2", "0", "1", "0", "0", "0", "0"]);
+    assert!(e.contains("invalid pose"), "{e}");
+    let e = run_err(&["ik", "kr210"]);
+    assert!(e.contains("--pose"), "{e}");
+}
+
+#[test]
+fn solve_reports_bad_lines_and_solves_the_rest() {
+    let chain = kr210_chain();
+    let dir = temp_dir("solve");
+    let good = [
+        Q,
+        [0.1, 0.2, 0.1, 0.3, 0.5, 0.2],
+        [0.12, 0.21, 0.1, 0.3, 0.52, 0.2],
+    ];
+    let mut text = String::from("x,y,z,qx,qy,qz,qw\n");
+    for (i, q) in good.iter().enumerate() {
+        text.push_str(&pose_args(&chain.end_pose(q).unwrap()).join(","));
+        text.push('\n');
+        if i == 0 {
+            text.push_str("1.0,2.0,oops,0,0,0,1\n"); // line 3: malformed
+            text.push_str("9.0,0,1.0,0,0,0,1\n"); // line 4: out of reach
+        }
+    }
+    let poses = dir.join("poses.csv");
+    let joints = dir.join("joints.csv");
+    std::fs::write(&poses, text).unwrap();
+    let output = dh()
+        .args(["solve", "kr210"])
+        .arg(&poses)
+        .arg("--out")
+        .arg(&joints)
+        .output()
+        .unwrap();
+    assert!(
+        !output.status.success(),
+        "a failed line makes the exit code non-zero"
+    );
+    let stderr = String::from_utf8_lossy(&output.stderr);
+    assert!(
+        stderr.contains("poses.csv:3: column `z`: `oops` is not a number"),
+        "{stderr}"
+    );
+    assert!(stderr.contains("poses.csv:4: pose unreachable"), "{stderr}");
+    assert!(stderr.contains("3 of 5 poses solved, 2 failed"), "{stderr}");
+    assert!(!stderr.contains("panicked"));
+
+    let written = std::fs::read_to_string(&joints).unwrap();
+    let rows: Vec<Vec<&str>> = written.lines().map(|l| l.split(',').collect()).collect();
+    assert_eq!(rows[0][..2], ["line", "joint_1"]);
+    assert_eq!(rows.len(), 6, "{written}");
+    let solved: Vec<(usize, Vec<f64>)> = rows[1..]
+        .iter()
+        .filter(|r| !r[1].is_empty())
+        .map(|r| {
+            let q = r[1..7].iter().map(|v| v.parse().unwrap()).collect();
+            (r[0].parse().unwrap(), q)
+        })
+        .collect();
+    assert_eq!(
+        solved.iter().map(|(line, _)| *line).collect::<Vec<_>>(),
+        [2, 5, 6]
+    );
+    // Continuity: the first pose from the zero vector is solved near it, then each near the last.
+    for ((_, q), source) in solved.iter().zip(&good) {
+        let reached = chain.end_pose(q).unwrap();
+        let wanted = chain.end_pose(source).unwrap();
+        assert!((reached.translation.vector - wanted.translation.vector).norm() < 1e-9);
+        assert!(reached.rotation.angle_to(&wanted.rotation) < 1e-9);
+    }
+    assert!(max_difference(&solved[1].1, &good[1]) < 1e-9);
+    assert!(max_difference(&solved[2].1, &good[2]) < 1e-9);
+    assert!(rows[2][7].contains("not a number"), "{written}");
+}
+
+#[test]
+fn solve_without_header_writes_to_stdout() {
+    let chain = kr210_chain();
+    let dir = temp_dir("solve-stdout");
+    let poses = dir.join("poses.csv");
+    std::fs::write(
+        &poses,
+        pose_args(&chain.end_pose(&Q).unwrap()).join(", ") + "\n",
+    )
+    .unwrap();
+    let out = run_ok(&["solve", "kr210", poses.to_str().unwrap()]);
+    let row: Vec<f64> = out
+        .lines()
+        .nth(1)
+        .unwrap()
+        .split(',')
+        .skip(1)
+        .take(6)
+        .map(|v| v.parse().unwrap())
+        .collect();
+    let reached = chain.end_pose(&row).unwrap();
+    assert!(
+        reached
+            .translation
+            .vector
+            .metric_distance(&chain.end_pose(&Q).unwrap().translation.vector)
+            < 1e-9
+    );
+    let e = run_err(&["solve", "kr210", dir.join("missing.csv").to_str().unwrap()]);
+    assert!(e.contains("missing.csv"), "{e}");
+}
+
+#[test]
+fn show_prints_the_table_and_the_transforms() {
+    let text = run_ok(&["show", "kr210"]);
+    assert!(text.contains("modified (Craig)"));
+    assert!(text.contains("q2 - pi/2"), "{text}");
+    assert!(text.contains("-0.054"));
+    assert!(text.contains("[-185°, 185°]"));
+    assert!(text.contains("tool: tz 0.303, rz pi, ry -pi/2"), "{text}");
+    // The write-up's T_1_2, with the -pi/2 offset turned into the sin/cos swap.
+    assert!(text.contains("[sin(q2), cos(q2),  0, 0.35]"), "{text}");
+    let markdown = run_ok(&["show", "kr210", "--format", "markdown"]);
+    assert!(
+        markdown.contains("| 2 | joint_2 | -pi/2 | 0.35 | 0 | q2 - pi/2 |"),
+        "{markdown}"
+    );
+    let latex = run_ok(&["show", "kr210", "--format", "latex"]);
+    assert!(latex.contains("\\begin{bmatrix}"));
+    let rust = run_ok(&["show", "kr210", "--format", "rust"]);
+    assert!(rust.contains("impl ::dh_runtime::ForwardKinematics<6> for Kr210"));
+    let puma = run_ok(&["show", "puma560"]);
+    assert!(puma.contains("standard (Paul)"));
+}
+
+#[test]
+fn check_holds_the_generated_code_against_the_chain() {
+    let out = json(&run_ok(&["check", "kr210", "--samples", "600", "--json"]));
+    assert_eq!(out["forward"]["samples"], 600);
+    assert!(out["forward"]["worst_position"].as_f64().unwrap() < 1e-12);
+    assert!(out["forward"]["worst_orientation"].as_f64().unwrap() < 1e-12);
+    let inverse = &out["inverse"];
+    assert_eq!(inverse["samples"], 600);
+    assert_eq!(inverse["misses"], 0);
+    assert_eq!(inverse["nearest_misses"], 0);
+    assert_eq!(inverse["errors"], 0);
+    assert_eq!(inverse["outside_limits"], 0);
+    assert!(inverse["solutions"].as_u64().unwrap() >= 600);
+    assert!(inverse["worst_position"].as_f64().unwrap() < 1e-9);
+    let text = run_ok(&["check", "puma560", "--samples", "100"]);
+    assert!(text.contains("source found in"), "{text}");
+}
+
+/// A minimal well-formedness check: every tag closed in order, nothing after the root.
+fn assert_well_formed_svg(path: &std::path::Path) {
+    let text = std::fs::read_to_string(path).unwrap();
+    assert!(text.trim_start().starts_with("<svg"), "{}", path.display());
+    let mut open: Vec<String> = Vec::new();
+    let mut rest = text.as_str();
+    while let Some(start) = rest.find('<') {
+        let end = rest[start..].find('>').expect("tag closed") + start;
+        let tag = &rest[start + 1..end];
+        rest = &rest[end + 1..];
+        if tag.starts_with('?') || tag.starts_with('!') || tag.ends_with('/') {
+            continue;
+        }
+        let name = tag.split_whitespace().next().unwrap_or("");
+        if let Some(closing) = name.strip_prefix('/') {
+            assert_eq!(open.pop().as_deref(), Some(closing), "{}", path.display());
+        } else {
+            open.push(name.to_string());
+        }
+    }
+    assert!(open.is_empty(), "unclosed {open:?} in {}", path.display());
+    assert!(rest.trim().is_empty());
+}
+
+#[test]
+fn demo_writes_csv_and_svg_and_reports() {
+    let dir = temp_dir("demo");
+    let out = run_ok(&["demo", "--out", dir.to_str().unwrap()]);
+    assert!(out.contains("worst: end effector"), "{out}");
+    assert!(out.contains("joint travel"), "{out}");
+    assert!(out.contains(&format!("wrote {}", dir.join("trajectory.csv").display())));
+
+    let csv = std::fs::read_to_string(dir.join("trajectory.csv")).unwrap();
+    let mut lines = csv.lines();
+    let header: Vec<&str> = lines.next().unwrap().split(',').collect();
+    let column = |name: &str| header.iter().position(|h| *h == name).unwrap();
+    let rows: Vec<Vec<&str>> = lines.map(|l| l.split(',').collect()).collect();
+    assert!(rows.len() > 1000);
+    let chain = kr210_chain();
+    let mut stages = String::new();
+    for row in &rows {
+        assert_eq!(row.len(), header.len());
+        let number = |name: &str| -> f64 { row[column(name)].parse().unwrap() };
+        for name in [
+            "x",
+            "y",
+            "z",
+            "qx",
+            "qy",
+            "qz",
+            "qw",
+            "joint_1",
+            "first_joint_6",
+        ] {
+            assert!(number(name).is_finite());
+        }
+        assert!(number("position_error") < 1e-9);
+        assert!(number("wrist_centre_error") < 1e-9);
+        let q: Vec<f64> = (1..=6).map(|j| number(&format!("joint_{j}"))).collect();
+        let reached = chain.end_pose(&q).unwrap();
+        let wanted = Translation3::new(number("x"), number("y"), number("z"));
+        assert!((reached.translation.vector - wanted.vector).norm() < 1e-9);
+        let stage = row[column("stage")];
+        if !stages.ends_with(stage) {
+            stages.push_str(stage);
+        }
+    }
+    assert_eq!(stages, "ABCD");
+    assert_well_formed_svg(&dir.join("joints.svg"));
+    assert_well_formed_svg(&dir.join("arm.svg"));
+
+    // The demo's trajectory is a valid input of `dh solve`.
+    let solved = run_ok(&[
+        "solve",
+        "kr210",
+        dir.join("trajectory.csv").to_str().unwrap(),
+    ]);
+    assert_eq!(solved.lines().count(), rows.len() + 1);
+}
