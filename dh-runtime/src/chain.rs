@@ -160,8 +160,9 @@ impl Chain {
         Ok(DMatrix::from_fn(6, q.len(), |row, col| columns[col][row]))
     }
 
-    /// The tool pose at `q`, writing the Jacobian's columns into `columns` (see
-    /// [`jacobian`](Self::jacobian)); allocation-free.
+    /// The tool pose at `q`, writing the Jacobian's columns (see [`jacobian`](Self::jacobian)) into
+    /// `columns`, one per joint; allocation-free. A `q` or `columns` of the wrong length is a
+    /// [`JointCountMismatch`] (whose `found` is the offending length).
     pub fn jacobian_into(
         &self,
         q: &[f64],
