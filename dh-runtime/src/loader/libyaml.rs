@@ -8,8 +8,15 @@
 
 use super::Diagnostic;
 
+/// libyaml slows down quadratically with nesting depth and with size; past these it is not asked.
+const MAX_FLOW_DEPTH: usize = 64;
+const MAX_SOURCE_BYTES: usize = 1 << 20;
+
 /// libyaml's account of a syntax error in `source`, if it finds one and can place it.
 pub(super) fn syntax_error(source: &str) -> Option<Diagnostic> {
+    if source.len() > MAX_SOURCE_BYTES || flow_depth(source) > MAX_FLOW_DEPTH {
+        return None;
+    }
     let error = serde_yaml::from_str::<serde_yaml::Value>(source).err()?;
     let location = error.location()?;
     let (problem, context) = split_message(&error.to_string());
@@ -27,6 +34,23 @@ pub(super) fn syntax_error(source: &str) -> Option<Diagnostic> {
         diagnostic = diagnostic.with_label(format!("{}{place}", context.text));
     }
     Some(diagnostic)
+}
+
+/// The deepest nesting of `[` and `{`, counted roughly (brackets in quotes and comments count too,
+/// which only makes the guard more cautious).
+fn flow_depth(source: &str) -> usize {
+    let (mut depth, mut deepest) = (0usize, 0usize);
+    for byte in source.bytes() {
+        match byte {
+            b'[' | b'{' => {
+                depth += 1;
+                deepest = deepest.max(depth);
+            }
+            b']' | b'}' => depth = depth.saturating_sub(1),
+            _ => {}
+        }
+    }
+    deepest
 }
 
 /// One clause of libyaml's message, with its `at line L column C` taken out.
@@ -83,6 +107,15 @@ mod tests {
         assert!(diagnostic.line >= 2, "{diagnostic:?}");
         assert!(diagnostic.message.starts_with("invalid YAML"));
         assert!(diagnostic.label.unwrap().contains("flow sequence"));
+    }
+
+    #[test]
+    fn deep_nesting_is_not_handed_to_libyaml() {
+        assert_eq!(flow_depth("a: [{b: [1]}, [2]]"), 3);
+        let deep = "[".repeat(100_000);
+        let started = std::time::Instant::now();
+        assert_eq!(syntax_error(&deep), None);
+        assert!(started.elapsed() < std::time::Duration::from_secs(1));
     }
 
     #[test]

@@ -154,7 +154,7 @@ impl Description {
             }));
         }
         let mut validator = validate::Validator::default();
-        let description = if tree.syntax_error {
+        let description = if tree.stopped {
             None
         } else {
             validator.description(tree.root.as_ref())
@@ -192,12 +192,33 @@ impl Description {
     }
 }
 
-/// Sorts the diagnostics into file order and gives each the text of its line.
+/// At most this many diagnostics are kept; a file with more problems is hardly a description.
+const MAX_DIAGNOSTICS: usize = 32;
+
+/// Sorts the diagnostics into file order, moves any past the end of the text to its last line, keeps the first [`MAX_DIAGNOSTICS`] (saying how many
+/// more there were) and gives each the text of its line.
 fn attach_source_lines(source: &str, mut diagnostics: Vec<Diagnostic>) -> Vec<Diagnostic> {
     diagnostics.sort_by_key(|d| (d.line, d.column));
     diagnostics.dedup();
+    if diagnostics.len() > MAX_DIAGNOSTICS {
+        let more = diagnostics.len() - MAX_DIAGNOSTICS;
+        let next = &diagnostics[MAX_DIAGNOSTICS];
+        let summary = Diagnostic::new(
+            next.line,
+            next.column,
+            format!("{more} more problems from here on are not shown"),
+        )
+        .with_label("fix the problems above first");
+        diagnostics.truncate(MAX_DIAGNOSTICS);
+        diagnostics.push(summary);
+    }
     let lines: Vec<&str> = source.split('\n').collect();
     for diagnostic in &mut diagnostics {
+        // Parsers report "unexpected end" one line past a text without a final newline.
+        if diagnostic.line > lines.len() {
+            diagnostic.line = lines.len();
+            diagnostic.column = lines.last().map_or(0, |line| line.chars().count()) + 1;
+        }
         if diagnostic.line >= 1 {
             diagnostic.source_line = lines
                 .get(diagnostic.line - 1)

@@ -49,6 +49,7 @@ pub(super) fn render(origin: &str, diagnostic: &Diagnostic) -> String {
         .filter(|_| diagnostic.line >= 1)
     {
         let (shown, caret_start, caret_width) = expand(source, diagnostic.column, diagnostic.width);
+        let (shown, caret_start, caret_width) = window(&shown, caret_start, caret_width);
         let _ = writeln!(out, "{gutter} |");
         let _ = writeln!(out, " {} | {}", diagnostic.line, shown.trim_end());
         let carets = "^".repeat(caret_width);
@@ -80,6 +81,34 @@ pub(super) fn render(origin: &str, diagnostic: &Diagnostic) -> String {
         let _ = writeln!(out, "{gutter} = {note}");
     }
     out
+}
+
+/// Longest source line shown, in characters; longer lines are cut around the caret.
+const MAX_SHOWN: usize = 120;
+/// How much of a cut line is kept before the caret.
+const CONTEXT_BEFORE: usize = 40;
+
+/// Cuts an expanded line longer than [`MAX_SHOWN`] down to a window around the caret, marking
+/// the cuts with `...`, and moves the caret with it.
+fn window(shown: &str, caret_start: usize, caret_width: usize) -> (String, usize, usize) {
+    let length = shown.chars().count();
+    if length <= MAX_SHOWN {
+        return (shown.to_string(), caret_start, caret_width);
+    }
+    let first = caret_start.saturating_sub(CONTEXT_BEFORE);
+    let last = (first + MAX_SHOWN).min(length);
+    let mut text: String = if first > 0 {
+        "...".into()
+    } else {
+        String::new()
+    };
+    let prefix = text.len();
+    text.extend(shown.chars().skip(first).take(last - first));
+    if last < length {
+        text.push_str("...");
+    }
+    let caret_width = caret_width.min(last.saturating_sub(caret_start)).max(1);
+    (text, caret_start - first + prefix, caret_width)
 }
 
 fn digits(mut number: usize) -> usize {
@@ -163,6 +192,21 @@ error: unknown key `alpah`
             render("f", &d),
             "error: oops\n    --> f:120:1\n     |\n 120 | x\n     | ^\n"
         );
+    }
+
+    #[test]
+    fn long_lines_are_cut_around_the_caret() {
+        let line = "x".repeat(1000);
+        let (text, start, width) = window(&line, 500, 3);
+        assert_eq!(text.chars().count(), 3 + MAX_SHOWN + 3);
+        assert!(text.starts_with("...x") && text.ends_with("x..."));
+        assert_eq!((start, width), (3 + CONTEXT_BEFORE, 3));
+        let (text, start, _) = window(&line, 2, 1);
+        assert!(!text.starts_with("...") && text.ends_with("..."));
+        assert_eq!(start, 2);
+        let (_, _, width) = window(&line, 990, 500);
+        assert_eq!(width, 10);
+        assert_eq!(window("short", 1, 2), ("short".into(), 1, 2));
     }
 
     #[test]

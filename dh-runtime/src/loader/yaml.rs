@@ -127,8 +127,11 @@ pub(crate) struct TreeProblem {
 pub(crate) struct Tree {
     pub root: Option<Node>,
     pub problems: Vec<TreeProblem>,
-    /// Set when the YAML itself is malformed (then `root` is `None`).
+    /// Set when the YAML itself is malformed, so that another parser may word it better.
     pub syntax_error: bool,
+    /// Set when parsing stopped before the end of the document (then `root` is `None` and there
+    /// is nothing to validate).
+    pub stopped: bool,
 }
 
 /// A container being filled.
@@ -139,7 +142,7 @@ enum Open {
 
 /// Parses `source` into a located tree.
 pub(crate) fn parse(source: &str) -> Tree {
-    let lines: Vec<&str> = source.split('\n').collect();
+    let mut lines = Lines::new(source);
     let mut tree = Tree::default();
     let mut parser = Parser::new_from_str(source);
     let mut stack: Vec<Open> = Vec::new();
@@ -148,13 +151,20 @@ pub(crate) fn parse(source: &str) -> Tree {
         let (event, marker) = match parser.next_token() {
             Ok(next) => next,
             Err(error) => {
-                tree.problems.push(TreeProblem {
-                    mark: Mark::from_marker(*error.marker()),
-                    width: 1,
-                    message: format!("invalid YAML: {}", error.info()),
-                    label: "the YAML parser stopped here".into(),
-                });
-                tree.syntax_error = true;
+                let mark = Mark::from_marker(*error.marker());
+                // yaml-rust2 stops at 255 levels of flow nesting, with this message.
+                if error.info() == "recursion limit exceeded" {
+                    tree.problems.push(too_deep(mark));
+                } else {
+                    tree.problems.push(TreeProblem {
+                        mark,
+                        width: 1,
+                        message: format!("invalid YAML: {}", error.info()),
+                        label: "the YAML parser stopped here".into(),
+                    });
+                    tree.syntax_error = true;
+                }
+                tree.stopped = true;
                 tree.root = None;
                 return tree;
             }
@@ -178,7 +188,7 @@ pub(crate) fn parse(source: &str) -> Tree {
             }
             Event::Scalar(text, style, anchor, tag) => {
                 note_anchor_and_tag(&mut tree, mark, anchor, tag.is_some());
-                Some(Node::Scalar(scalar(&lines, text, style, marker)))
+                Some(Node::Scalar(scalar(&mut lines, text, style, marker)))
             }
             Event::Alias(_) => {
                 tree.problems.push(TreeProblem {
@@ -192,14 +202,8 @@ pub(crate) fn parse(source: &str) -> Tree {
             Event::SequenceStart(anchor, ref tag) | Event::MappingStart(anchor, ref tag) => {
                 note_anchor_and_tag(&mut tree, mark, anchor, tag.is_some());
                 if stack.len() >= MAX_NESTING {
-                    tree.problems.push(TreeProblem {
-                        mark,
-                        width: 1,
-                        message: format!(
-                            "lists and mappings nest more than {MAX_NESTING} levels deep"
-                        ),
-                        label: "too deep".into(),
-                    });
+                    tree.problems.push(too_deep(mark));
+                    tree.stopped = true;
                     tree.root = None;
                     return tree;
                 }
@@ -234,6 +238,15 @@ pub(crate) fn parse(source: &str) -> Tree {
     }
 }
 
+fn too_deep(mark: Mark) -> TreeProblem {
+    TreeProblem {
+        mark,
+        width: 1,
+        message: format!("lists and mappings nest more than {MAX_NESTING} levels deep"),
+        label: "too deep for a robot description".into(),
+    }
+}
+
 fn note_anchor_and_tag(tree: &mut Tree, mark: Mark, anchor: usize, tagged: bool) {
     if anchor != 0 {
         tree.problems.push(TreeProblem {
@@ -254,13 +267,39 @@ fn note_anchor_and_tag(tree: &mut Tree, mark: Mark, anchor: usize, tagged: bool)
 }
 
 /// Locates a scalar's content on its source line.
-fn scalar(lines: &[&str], text: String, style: TScalarStyle, marker: Marker) -> Scalar {
+/// The source's lines as characters, one line at a time: scalars arrive in file order, so keeping
+/// the last line keeps locating them linear in the length of the file.
+struct Lines<'s> {
+    lines: Vec<&'s str>,
+    current: Option<(usize, Vec<char>)>,
+}
+
+impl<'s> Lines<'s> {
+    fn new(source: &'s str) -> Self {
+        Lines {
+            lines: source.split('\n').collect(),
+            current: None,
+        }
+    }
+
+    /// The characters of 1-based line `number` (empty past the end).
+    fn get(&mut self, number: usize) -> &[char] {
+        if self.current.as_ref().is_none_or(|(n, _)| *n != number) {
+            let chars = self
+                .lines
+                .get(number.wrapping_sub(1))
+                .map(|line| line.trim_end_matches('\r').chars().collect())
+                .unwrap_or_default();
+            self.current = Some((number, chars));
+        }
+        self.current.as_ref().map_or(&[], |(_, chars)| chars)
+    }
+}
+
+fn scalar(lines: &mut Lines<'_>, text: String, style: TScalarStyle, marker: Marker) -> Scalar {
     let mut mark = Mark::from_marker(marker);
     let quoted = !matches!(style, TScalarStyle::Plain);
-    let line: Vec<char> = lines
-        .get(mark.line - 1)
-        .map(|line| line.trim_end_matches('\r').chars().collect())
-        .unwrap_or_default();
+    let line = lines.get(mark.line);
     let mut start = mark.column - 1;
     if matches!(
         style,
@@ -335,7 +374,7 @@ mod tests {
     #[test]
     fn syntax_errors_are_located() {
         let tree = parse("a: [1, 2\nb: 3\n");
-        assert!(tree.syntax_error);
+        assert!(tree.syntax_error && tree.stopped);
         assert!(tree.root.is_none());
         assert!(tree.problems[0].message.starts_with("invalid YAML"));
         assert!(tree.problems[0].mark.line >= 1);
@@ -349,7 +388,8 @@ mod tests {
             "{a: ".repeat(100_000),
         ] {
             let tree = parse(&source);
-            assert!(tree.root.is_none());
+            assert!(tree.root.is_none() && tree.stopped && !tree.syntax_error);
+            assert!(tree.problems[0].message.contains("nest more than"));
             assert_eq!(tree.problems.len(), 1, "{:?}", tree.problems);
         }
         let block = "- ".repeat(100_000) + "x\n";
