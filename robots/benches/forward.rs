@@ -1,5 +1,6 @@
 //! Forward kinematics of the KUKA KR210, every contender on the same 64 joint vectors in one run:
-//! the numeric reference `Chain::end_pose`, rs-opw-kinematics' `forward` (closed-form OPW model) and
+//! the generated `robots::Kr210::forward` (via `ForwardKinematics<6>`), the numeric reference
+//! `Chain::end_pose`, rs-opw-kinematics' `forward` (closed-form OPW model) and
 //! the `k` crate's serial chain, all proven equal to each other by `tests/tests/peers_agree.rs`.
 //!
 //! Run with `cargo bench -p robots --bench forward`. One iteration evaluates all 64 vectors, so the
@@ -10,7 +11,8 @@ use std::time::Duration;
 
 use criterion::{criterion_group, criterion_main, Criterion, Throughput};
 use dh_runtime::rng::SplitMix64;
-use dh_runtime::{Chain, Description};
+use dh_runtime::{Chain, Description, ForwardKinematics};
+use robots::Kr210;
 
 #[allow(dead_code)]
 mod peers;
@@ -47,6 +49,21 @@ fn forward(c: &mut Criterion) {
 
     let mut group = c.benchmark_group("kr210_forward");
     group.throughput(Throughput::Elements(POSES as u64));
+    group.bench_function("generated_forward", |b| {
+        b.iter(|| {
+            for q in &joints {
+                black_box(Kr210.forward(black_box(q)));
+            }
+        })
+    });
+    group.bench_function("generated_forward_parts", |b| {
+        // The same pose as a rotation matrix and a translation: no conversion to a quaternion.
+        b.iter(|| {
+            for q in &joints {
+                black_box(Kr210::forward_parts(black_box(q)));
+            }
+        })
+    });
     group.bench_function("chain_end_pose", |b| {
         b.iter(|| {
             for q in &joints {

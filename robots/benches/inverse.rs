@@ -1,5 +1,6 @@
 //! Inverse kinematics of the KUKA KR210, every contender on the same 64 reachable poses in one run:
-//! rs-opw-kinematics' closed-form `inverse` (all solutions; without and with the KR210's limits), the
+//! the generated closed-form `robots::Kr210::inverse` (all solutions within the limits, 2π-equivalents
+//! included) and `inverse_nearest`, rs-opw-kinematics' closed-form `inverse` (all solutions; without and with the KR210's limits), the
 //! runtime's numeric solver (`dh_runtime::numeric_ik`: nearest from a seed, and all solutions from its
 //! deterministic seeds) and the `k` crate's `JacobianIkSolver` from the same seed.
 //!
@@ -17,7 +18,8 @@ use criterion::{criterion_group, criterion_main, Criterion, Throughput};
 use dh_runtime::nalgebra::Isometry3;
 use dh_runtime::numeric_ik::{self, NumericIkOptions};
 use dh_runtime::rng::SplitMix64;
-use dh_runtime::{Chain, Description};
+use dh_runtime::{Chain, Description, InverseKinematics};
+use robots::Kr210;
 use rs_opw_kinematics::constraints::{Constraints, BY_PREV};
 use rs_opw_kinematics::kinematic_traits::Kinematics;
 use rs_opw_kinematics::kinematics_impl::OPWKinematics;
@@ -95,9 +97,24 @@ fn inverse(c: &mut Criterion) {
         ..NumericIkOptions::DEFAULT
     };
     report_convergence(&cases, &chain, &options, &k_arm, &k_solver, &k_targets);
+    report_solution_counts(&cases, &opw, &opw_limited, &flange_poses);
 
     let mut group = c.benchmark_group("kr210_inverse");
     group.throughput(Throughput::Elements(POSES as u64));
+    group.bench_function("generated_inverse", |b| {
+        b.iter(|| {
+            for case in &cases {
+                let _ = black_box(Kr210.inverse(black_box(&case.pose)));
+            }
+        })
+    });
+    group.bench_function("generated_inverse_nearest", |b| {
+        b.iter(|| {
+            for case in &cases {
+                let _ = black_box(Kr210.inverse_nearest(black_box(&case.pose), &case.seed));
+            }
+        })
+    });
     group.bench_function("rs_opw_inverse", |b| {
         b.iter(|| {
             for pose in &flange_poses {
@@ -179,6 +196,32 @@ fn report_convergence(
     eprintln!(
         "seeded numeric IK converged to {NUMERIC_TOLERANCE:e}: dh_runtime {ours}/{}, k {theirs}/{}",
         cases.len(),
+        cases.len()
+    );
+}
+
+/// Prints how many solutions each closed-form solver returns over the cases: the generated solver
+/// lists 2π-equivalents within the limits, rs-opw one representative in [-π, π] per branch.
+fn report_solution_counts(
+    cases: &[Case],
+    opw: &peers::OpwPeer,
+    opw_limited: &OPWKinematics,
+    flange_poses: &[rs_opw_kinematics::kinematic_traits::Pose],
+) {
+    let generated: usize = cases
+        .iter()
+        .map(|c| Kr210.inverse(&c.pose).map_or(0, |s| s.len()))
+        .sum();
+    let unlimited: usize = flange_poses
+        .iter()
+        .map(|p| opw.kinematics.inverse(p).len())
+        .sum();
+    let limited: usize = flange_poses
+        .iter()
+        .map(|p| opw_limited.inverse(p).len())
+        .sum();
+    eprintln!(
+        "solutions over {} poses: generated {generated}, rs-opw {unlimited}, rs-opw with limits {limited}",
         cases.len()
     );
 }
