@@ -466,13 +466,16 @@ struct Texts {
     generated_source: &'static str,
 }
 
+/// A generated `wrist_centre(pose)`.
+type WristCentreFn = fn(&Isometry3<f64>) -> Point3<f64>;
+
 /// An `N`-joint robot with inverse kinematics, adapted to [`Robot`].
 struct Builtin<const N: usize> {
     name: &'static str,
     chain: Chain,
     kinematics: Box<dyn InverseKinematics<N> + Send + Sync>,
     frames: fn(&[f64; N]) -> Vec<Isometry3<f64>>,
-    wrist_centre: Option<fn(&Isometry3<f64>) -> Point3<f64>>,
+    wrist_centre: Option<WristCentreFn>,
     texts: Texts,
 }
 

@@ -25,7 +25,7 @@ impl AngleUnit {
     }
 
     /// `radians` converted to this unit.
-    pub fn from_radians(self, radians: f64) -> f64 {
+    pub fn in_unit(self, radians: f64) -> f64 {
         match self {
             AngleUnit::Radians => radians,
             AngleUnit::Degrees => radians.to_degrees(),
@@ -64,7 +64,7 @@ pub fn joints_to_unit(robot: &dyn Robot, q: &[f64], unit: AngleUnit) -> Vec<f64>
         .iter()
         .zip(q)
         .map(|(joint, &v)| match joint.kind {
-            JointKind::Revolute => unit.from_radians(v),
+            JointKind::Revolute => unit.in_unit(v),
             JointKind::Prismatic => v,
         })
         .collect()
@@ -96,9 +96,9 @@ pub fn pose_text(pose: &Isometry3<f64>, unit: AngleUnit) -> String {
         q.y,
         q.z,
         q.w,
-        unit.from_radians(roll),
-        unit.from_radians(pitch),
-        unit.from_radians(yaw),
+        unit.in_unit(roll),
+        unit.in_unit(pitch),
+        unit.in_unit(yaw),
         unit.label()
     );
     for row in 0..4 {

@@ -167,44 +167,36 @@ pub fn arm_svg(
     let root = SVGBackend::new(path, (1200, 560)).into_drawing_area();
     root.fill(&WHITE).map_err(|e| fail(&e))?;
     let (side, top) = root.split_horizontally(600);
-    let top_view = |p: &Point3<f64>| (p.x, p.y);
-    let side_views: Vec<Box<dyn Fn(&Point3<f64>) -> (f64, f64)>> = snapshots
+    // The direction of each figure's vertical plane: the azimuth of its tool point.
+    let planes: Vec<(f64, f64)> = snapshots
         .iter()
         .map(|s| {
             let tool = s.points.last().copied().unwrap_or_else(Point3::origin);
-            let azimuth = tool.y.atan2(tool.x);
-            let (sin, cos) = azimuth.sin_cos();
-            Box::new(move |p: &Point3<f64>| (p.x * cos + p.y * sin, p.z)) as Box<dyn Fn(&_) -> _>
+            tool.y.atan2(tool.x).sin_cos()
         })
         .collect();
-    let radial = |p: &Point3<f64>| (p.x.hypot(p.y), p.z);
-    let views: [(
-        &DrawingArea<SVGBackend<'_>, Shift>,
-        &str,
-        &str,
-        &str,
-        SeriesLabelPosition,
-    ); 2] = [
-        (
-            &side,
-            "side view, each figure in its own vertical plane through axis 1",
-            "horizontal distance from axis 1 (m)",
-            "z (m)",
-            SeriesLabelPosition::UpperLeft,
-        ),
-        (
-            &top,
-            "top view",
-            "x (m)",
-            "y (m)",
-            SeriesLabelPosition::Coordinate(170, 190),
-        ),
+    let views = [
+        View {
+            area: &side,
+            title: "side view, each figure in its own vertical plane through axis 1",
+            x_label: "horizontal distance from axis 1 (m)",
+            y_label: "z (m)",
+            legend: SeriesLabelPosition::UpperLeft,
+        },
+        View {
+            area: &top,
+            title: "top view",
+            x_label: "x (m)",
+            y_label: "y (m)",
+            legend: SeriesLabelPosition::Coordinate(170, 190),
+        },
     ];
-    for (v, (area, title, a_label, b_label, legend)) in views.into_iter().enumerate() {
+    for (v, view) in views.into_iter().enumerate() {
+        // Figure i in its plane; the path and the places by their distance from axis 1.
         let project = |i: Option<usize>, p: &Point3<f64>| match (v, i) {
-            (0, Some(i)) => side_views[i](p),
-            (0, None) => radial(p),
-            _ => top_view(p),
+            (0, Some(i)) => (p.x * planes[i].1 + p.y * planes[i].0, p.z),
+            (0, None) => (p.x.hypot(p.y), p.z),
+            _ => (p.x, p.y),
         };
         let points: Vec<(f64, f64)> = snapshots
             .iter()
@@ -215,8 +207,8 @@ pub fn arm_svg(
             .chain(places.iter().map(|(_, p)| project(None, p)))
             .collect();
         let (x_range, y_range) = square_ranges(&points);
-        let mut chart = ChartBuilder::on(area)
-            .caption(title, ("sans-serif", 16))
+        let mut chart = ChartBuilder::on(view.area)
+            .caption(view.title, ("sans-serif", 16))
             .margin(12)
             .x_label_area_size(36)
             .y_label_area_size(48)
@@ -224,8 +216,8 @@ pub fn arm_svg(
             .map_err(|e| fail(&e))?;
         chart
             .configure_mesh()
-            .x_desc(a_label)
-            .y_desc(b_label)
+            .x_desc(view.x_label)
+            .y_desc(view.y_label)
             .light_line_style(WHITE.mix(0.0))
             .draw()
             .map_err(|e| fail(&e))?;
@@ -270,7 +262,7 @@ pub fn arm_svg(
         }
         chart
             .configure_series_labels()
-            .position(legend)
+            .position(view.legend)
             .background_style(WHITE.mix(0.85))
             .border_style(BLACK.mix(0.5))
             .draw()
@@ -278,6 +270,15 @@ pub fn arm_svg(
     }
     root.present().map_err(|e| fail(&e))?;
     Ok(())
+}
+
+/// One panel of `arm.svg`.
+struct View<'a, 'b> {
+    area: &'a DrawingArea<SVGBackend<'b>, Shift>,
+    title: &'static str,
+    x_label: &'static str,
+    y_label: &'static str,
+    legend: SeriesLabelPosition,
 }
 
 /// Axis ranges around `points` with the same length per metre on both axes (the views are square),
