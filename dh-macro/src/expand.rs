@@ -24,6 +24,12 @@ fn try_derive(input: &syn::DeriveInput) -> Result<TokenStream, syn::Error> {
     let on_file = |message: String| syn::Error::new(attr.file.span(), message);
     let description = &loaded.description;
     let ident = &input.ident;
+    if description.joints.is_empty() {
+        return Err(on_file(format!(
+            "`{}` has no joints; list at least one under `joints:`",
+            attr.file.value()
+        )));
+    }
 
     let model = Model::new(description);
     let plan = Plan::new(&model);

@@ -153,6 +153,7 @@ mod tests {
             test_robots::mixed(),
             test_robots::planar(5),
             test_robots::snake(9),
+            test_robots::snake(64),
         ] {
             let model = Model::new(&description);
             let plan = Plan::new(&model);

@@ -68,9 +68,19 @@ fn forward(model: &Model) -> Program {
     }
 }
 
+/// Longer chains of factors are multiplied left to right: the search is cubic in their number.
+const SEARCHED_FACTORS: usize = 12;
+
 /// The product of `factors` in the association order with the fewest operations.
 fn cheapest_product(graph: &mut Graph, factors: &[NodeTransform]) -> NodeTransform {
     let n = factors.len();
+    if n > SEARCHED_FACTORS {
+        let mut product = factors[0];
+        for f in &factors[1..] {
+            product = NodeTransform::mul(graph, &product, f);
+        }
+        return product;
+    }
     let cost = |graph: &Graph, t: &NodeTransform| {
         let c = graph.counts(&t.entries());
         c.multiplications + c.additions
@@ -160,10 +170,10 @@ mod tests {
     #[test]
     fn long_chains_stay_tractable() {
         let started = std::time::Instant::now();
-        let model = Model::new(&test_robots::snake(16));
+        let model = Model::new(&test_robots::snake(64));
         let plan = Plan::new(&model);
         assert!(model.frames_omitted());
-        assert_eq!(plan.frames.outputs.len(), 18);
+        assert_eq!(plan.frames.outputs.len(), 66);
         assert!(
             started.elapsed().as_secs_f64() < 5.0,
             "{:?}",
