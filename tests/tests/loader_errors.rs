@@ -160,6 +160,18 @@ fn unknown_key_in_a_joint_suggests_the_near_miss() {
 }
 
 #[test]
+fn unknown_key_that_is_another_word_for_a_known_one() {
+    let rendered = assert_single(
+        &with_second_row("- { alpha: 0, length: 0.4, d: 0, theta: q2 }"),
+        4,
+        17,
+        "joints[2].length",
+        &["unknown key `length`", "did you mean `a`?"],
+    );
+    assert!(!rendered.contains("missing"), "{rendered}");
+}
+
+#[test]
 fn unknown_top_level_key() {
     assert_single(
         "name: x\njoint:\n  - { alpha: 0, a: 0, d: 0, theta: q1 }\n",
@@ -188,7 +200,7 @@ fn joints_that_are_not_a_list() {
         2,
         9,
         "joints",
-        &["expected a list of joints for `joints`, found a value"],
+        &["expected a list of joints for `joints`, found `6`"],
     );
     assert_single(
         &with_second_row("- [0, 0, 0, q2]"),
@@ -286,6 +298,14 @@ fn joint_variable_in_the_wrong_field() {
         50,
         "joints[2].limits",
         &["cannot appear in `joints[2].limits`"],
+    );
+    // The variable moved out of `theta` is one mistake, not also a missing variable.
+    assert_single(
+        &with_second_row("- { alpha: q2, a: 0, d: 0, theta: 0 }"),
+        4,
+        14,
+        "joints[2].alpha",
+        &["cannot appear in `joints[2].alpha`"],
     );
 }
 
@@ -560,6 +580,32 @@ fn degrees_in_a_length_and_bad_velocities() {
         50,
         "joints[2].velocity",
         &["a velocity limit must be positive"],
+    );
+}
+
+#[test]
+fn units_other_than_deg() {
+    let tool = "name: x\njoints:\n  - { alpha: 0, a: 0, d: 0, theta: q1 }\ntool:\n  - tz: 0.1m\n";
+    assert_single(
+        tool,
+        5,
+        12,
+        "tool[1].tz",
+        &[
+            "found `0.1m`",
+            "^ lengths are plain numbers in metres; drop the unit",
+        ],
+    );
+}
+
+#[test]
+fn tab_indentation() {
+    assert_single(
+        "name: x\njoints:\n\t- { alpha: 0, a: 0, d: 0, theta: q1 }\n",
+        3,
+        1,
+        "",
+        &["a tab indents this line; YAML indents with spaces"],
     );
 }
 

@@ -202,6 +202,9 @@ pub(crate) fn evaluate(text: &str) -> Result<Affine, ExprError> {
     match next.kind {
         TokenKind::End => {}
         TokenKind::Close => return Err(parser.error_at(next, "unmatched `)`")),
+        TokenKind::Name if unit_hint(next.text).is_some() => {
+            return Err(parser.error_at(next, unit_hint(next.text).unwrap_or_default()))
+        }
         TokenKind::Number(_) | TokenKind::Name | TokenKind::Open => {
             return Err(parser.error_at(
                 next,
@@ -419,6 +422,21 @@ fn name_value(token: Token<'_>) -> Result<Affine, ExprError> {
     })
 }
 
+/// What to say about a unit written after a value: values carry no units but `deg`.
+fn unit_hint(name: &str) -> Option<&'static str> {
+    match name {
+        "m" | "metre" | "metres" | "meter" | "meters" => {
+            Some("lengths are plain numbers in metres; drop the unit")
+        }
+        "mm" | "cm" | "dm" => Some("lengths are plain numbers in metres; write 100 mm as `0.1`"),
+        "rad" | "rads" | "radian" | "radians" => {
+            Some("angles are radians unless marked `deg`; drop the unit")
+        }
+        "degree" | "degrees" | "degs" => Some("write degrees with the `deg` suffix, as in `90deg`"),
+        _ => None,
+    }
+}
+
 fn negated(value: Affine) -> Affine {
     Affine {
         constant: -value.constant,
@@ -601,6 +619,11 @@ mod tests {
         let e = error("1 + 2)");
         assert_eq!(e.offset, 5);
         assert!(e.message.contains("unmatched"));
+
+        assert!(error("0.1m").message.contains("drop the unit"));
+        assert!(error("100 mm").message.contains("write 100 mm as `0.1`"));
+        assert!(error("1.5rad").message.contains("radians"));
+        assert!(error("90 degrees").message.contains("`90deg`"));
 
         let e = error("2pi");
         assert_eq!((e.offset, e.width), (1, 2));

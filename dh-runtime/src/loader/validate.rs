@@ -7,7 +7,7 @@ use std::borrow::Cow;
 
 use super::expr::{self, Affine, Variable};
 use super::suggest::closest;
-use super::yaml::{Entry, Mark, Node, Scalar};
+use super::yaml::{quoted, Entry, Mark, Node, Scalar};
 use super::Diagnostic;
 use crate::{Convention, Description, Elementary, IkMode, Joint, JointKind, Limits};
 
@@ -19,6 +19,22 @@ const JOINT_KEYS: [&str; 8] = [
     "alpha", "a", "d", "theta", "name", "type", "limits", "velocity",
 ];
 const TRANSFORM_KEYS: [&str; 6] = ["tx", "ty", "tz", "rx", "ry", "rz"];
+
+/// Words people write for our keys, too far from them for a spelling suggestion.
+const SYNONYMS: [(&str, &str); 12] = [
+    ("length", "a"),
+    ("lenght", "a"),
+    ("link_length", "a"),
+    ("twist", "alpha"),
+    ("link_twist", "alpha"),
+    ("offset", "d"),
+    ("link_offset", "d"),
+    ("angle", "theta"),
+    ("kind", "type"),
+    ("joint_type", "type"),
+    ("speed", "velocity"),
+    ("max_velocity", "velocity"),
+];
 
 /// What a value means, which decides the units it may use and how the message describes it.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -69,18 +85,6 @@ fn path(parent: &str, key: &str) -> String {
     }
 }
 
-/// A value quoted in a message, shortened if long.
-fn quoted(text: &str) -> String {
-    const LONGEST: usize = 40;
-    let text = text.trim();
-    if text.chars().count() > LONGEST {
-        let head: String = text.chars().take(LONGEST).collect();
-        format!("`{head}…`")
-    } else {
-        format!("`{text}`")
-    }
-}
-
 /// Lists names as "`a`, `b` or `c`".
 fn one_of(names: &[&str]) -> String {
     match names {
@@ -126,6 +130,9 @@ fn at_variable(
 #[derive(Default)]
 pub(crate) struct Validator {
     pub diagnostics: Vec<Diagnostic>,
+    /// How many values were rejected for holding a joint variable, so that a row whose variable
+    /// is in the wrong field is not also told that it has none.
+    misplaced_variables: usize,
 }
 
 /// A mapping's entries for each allowed key, and the allowed keys that unknown ones were taken for.
@@ -162,7 +169,7 @@ impl Validator {
                         "",
                         format!(
                             "expected a mapping with `name` and `joints`, found {}",
-                            root.kind_name()
+                            root.found()
                         ),
                     )
                     .with_label("a description starts with `name:` and `joints:` keys"),
@@ -237,7 +244,7 @@ impl Validator {
                         located(
                             &entry.key,
                             parent,
-                            format!("expected a key name, found {}", entry.key.kind_name()),
+                            format!("expected a key name, found {}", entry.key.found()),
                         )
                         .with_label("keys are plain names like `alpha`"),
                     );
@@ -260,7 +267,13 @@ impl Validator {
                     ),
                 },
                 None => {
-                    let label = match closest(text, &allowed) {
+                    let synonym = SYNONYMS
+                        .iter()
+                        .find(|(word, key)| {
+                            text.eq_ignore_ascii_case(word) && allowed.contains(key)
+                        })
+                        .map(|(_, key)| *key);
+                    let label = match synonym.or_else(|| closest(text, &allowed)) {
                         Some(suggestion) => {
                             suggested.push(suggestion);
                             format!("did you mean `{suggestion}`?")
@@ -332,7 +345,7 @@ impl Validator {
             _ => {
                 let found = match node {
                     Node::Scalar(_) => "nothing".to_string(),
-                    other => other.kind_name().to_string(),
+                    other => other.found().to_string(),
                 };
                 self.push(located(
                     node,
@@ -379,7 +392,7 @@ impl Validator {
                 format!(
                     "expected {} for `{key}`, found {}",
                     one_of(&names),
-                    other.kind_name()
+                    other.found()
                 ),
             )),
         }
@@ -395,7 +408,7 @@ impl Validator {
                 self.push(located(
                     other,
                     key,
-                    format!("{}, found {}", quantity.expected(), other.kind_name()),
+                    format!("{}, found {}", quantity.expected(), other.found()),
                 ));
                 return None;
             }
@@ -467,6 +480,7 @@ impl Validator {
                 .with_label("not allowed here")
                 .with_help(help),
             );
+            self.misplaced_variables += 1;
             return None;
         }
         Some(value.constant)
@@ -483,7 +497,7 @@ impl Validator {
                         "joints",
                         format!(
                             "expected a list of joints for `joints`, found {}",
-                            other.kind_name()
+                            other.found()
                         ),
                     )
                     .with_help(
@@ -553,10 +567,7 @@ impl Validator {
                     located(
                         node,
                         &parent,
-                        format!(
-                            "expected joint {row} as a mapping, found {}",
-                            node.kind_name()
-                        ),
+                        format!("expected joint {row} as a mapping, found {}", node.found()),
                     )
                     .with_help(format!(
                         "write `- {{ alpha: 0, a: 0, d: 0, theta: q{row} }}`"
@@ -589,6 +600,7 @@ impl Validator {
         };
         let variable_help =
             "only `theta` (revolute joint) or `d` (prismatic joint) holds the joint variable";
+        let misplaced_before = self.misplaced_variables;
         let alpha = alpha.and_then(|e| {
             self.constant(
                 &e.value,
@@ -619,8 +631,14 @@ impl Validator {
                 node: &e.value,
             })
         });
-        let (place, valid) =
-            self.joint_variable(row, &parent, theta.as_ref(), d.as_ref(), declared.flatten());
+        let misplaced = self.misplaced_variables > misplaced_before;
+        let (place, valid) = self.joint_variable(
+            row,
+            &parent,
+            [theta.as_ref(), d.as_ref()],
+            declared.flatten(),
+            misplaced,
+        );
         let kind = place.filter(|_| valid);
         // The units of the limits follow where the variable is, else the declared type.
         let limit_kind = place
@@ -658,15 +676,16 @@ impl Validator {
     }
 
     /// Checks that `q<row>` appears exactly once, as `±q<row>`, in `theta` or `d`, agreeing with a
-    /// declared `type`. Returns the kind that the variable's place gives, if it has exactly one
+    /// declared `type` (`misplaced`: the row's variable was already reported in another field).
+    /// Returns the kind that the variable's place gives, if it has exactly one
     /// place, and whether everything about the variable is right.
     fn joint_variable(
         &mut self,
         row: usize,
         parent: &str,
-        theta: Option<&Term<'_>>,
-        d: Option<&Term<'_>>,
+        [theta, d]: [Option<&Term<'_>>; 2],
         declared: Option<(JointKind, &Node)>,
+        misplaced: bool,
     ) -> (Option<JointKind>, bool) {
         let in_theta = theta.and_then(|t| t.value.variable.map(|v| (v, t.node)));
         let in_d = d.and_then(|t| t.value.variable.map(|v| (v, t.node)));
@@ -691,8 +710,9 @@ impl Validator {
             (Some((variable, node)), None) => (JointKind::Revolute, variable, node, "theta"),
             (None, Some((variable, node))) => (JointKind::Prismatic, variable, node, "d"),
             (None, None) => {
-                // Both values parsed (or are missing and reported); say how to write the variable.
-                if let (Some(theta), Some(d)) = (theta, d) {
+                // Say how to write the variable, unless it was reported in another field or a
+                // value is unreadable (reported already; it may have held the variable).
+                if let (Some(theta), Some(d), false) = (theta, d, misplaced) {
                     let (field, node) = match declared {
                         Some((JointKind::Prismatic, _)) => ("d", d.node),
                         _ => ("theta", theta.node),
@@ -768,7 +788,7 @@ impl Validator {
             other => {
                 let found = match other {
                     Node::Sequence { items, .. } => format!("a list of {}", items.len()),
-                    other => other.kind_name().to_string(),
+                    other => other.found().to_string(),
                 };
                 self.push(
                     located(
@@ -833,7 +853,7 @@ impl Validator {
             Node::Invalid { .. } => return None,
             other => {
                 self.push(
-                    located(other, list, format!("expected a list of transforms for `{list}`, found {}", other.kind_name()))
+                    located(other, list, format!("expected a list of transforms for `{list}`, found {}", other.found()))
                         .with_help(format!("write e.g. `{list}: [{{ tz: 0.303 }}, {{ rz: pi }}]`, one transform per item")),
                 );
                 return None;
@@ -868,7 +888,7 @@ impl Validator {
                 self.push(located(
                     other,
                     parent,
-                    format!("{expected}, found {}", other.kind_name()),
+                    format!("{expected}, found {}", other.found()),
                 ));
                 return None;
             }

@@ -101,14 +101,27 @@ impl Node {
         }
     }
 
-    /// What kind of node this is, for "found a ..." messages.
-    pub fn kind_name(&self) -> &'static str {
+    /// What was found instead of the expected, for "found ..." messages: a scalar's text, or
+    /// the kind of node.
+    pub fn found(&self) -> String {
         match self {
-            Node::Scalar(_) => "a value",
-            Node::Sequence { .. } => "a list",
-            Node::Mapping { .. } => "a mapping",
-            Node::Invalid { .. } => "an alias",
+            Node::Scalar(scalar) if scalar.text.trim().is_empty() => "nothing".into(),
+            Node::Scalar(scalar) => quoted(&scalar.text),
+            Node::Sequence { .. } => "a list".into(),
+            Node::Mapping { .. } => "a mapping".into(),
+            Node::Invalid { .. } => "an alias".into(),
         }
+    }
+}
+
+/// A value quoted in a message, shortened if long.
+pub(crate) fn quoted(text: &str) -> String {
+    const LONGEST: usize = 40;
+    let text = text.trim();
+    if text.chars().count() > LONGEST {
+        format!("`{}…`", text.chars().take(LONGEST).collect::<String>())
+    } else {
+        format!("`{text}`")
     }
 }
 
@@ -155,6 +168,18 @@ pub(crate) fn parse(source: &str) -> Tree {
                 // yaml-rust2 stops at 255 levels of flow nesting, with this message.
                 if error.info() == "recursion limit exceeded" {
                     tree.problems.push(too_deep(mark));
+                } else if error.info().starts_with("tabs disallowed") {
+                    // Clearer than libyaml's "found character that cannot start any token".
+                    tree.problems.push(TreeProblem {
+                        mark: Mark {
+                            column: mark.column.saturating_sub(1).max(1),
+                            ..mark
+                        },
+                        width: 1,
+                        message: "invalid YAML: a tab indents this line; YAML indents with spaces"
+                            .into(),
+                        label: "replace the tab with spaces".into(),
+                    });
                 } else {
                     tree.problems.push(TreeProblem {
                         mark,
@@ -378,6 +403,16 @@ mod tests {
         assert!(tree.root.is_none());
         assert!(tree.problems[0].message.starts_with("invalid YAML"));
         assert!(tree.problems[0].mark.line >= 1);
+    }
+
+    #[test]
+    fn tab_indentation_gets_its_own_message() {
+        let tree = parse("a:\n\t- b\n");
+        assert!(tree.stopped && !tree.syntax_error);
+        assert_eq!(tree.problems[0].mark, Mark { line: 2, column: 1 });
+        assert!(tree.problems[0]
+            .message
+            .contains("YAML indents with spaces"));
     }
 
     #[test]
