@@ -94,7 +94,7 @@ pub fn forward(
         None => quote! { ::core::option::Option::None },
     });
     let [sin_cos, multiplications, additions] =
-        [counts.sin_cos, counts.multiplications, counts.additions];
+        [counts.sin_cos, counts.multiplications, counts.additions].map(Literal::usize_unsuffixed);
 
     let forward_body = pose_body(&bodies.forward, |entries| {
         let [r00, r01, r02, px, r10, r11, r12, py, r20, r21, r22, pz] = &entries[0];
@@ -256,6 +256,47 @@ pub fn source_const(ident: &syn::Ident, source: &str) -> TokenStream {
         impl #ident {
             #[doc = #doc]
             pub const GENERATED_SOURCE: &'static str = #literal;
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::test_robots;
+
+    fn generate(description: &Description) -> (Forward, String) {
+        let model = Model::new(description);
+        let plan = Plan::new(&model);
+        let bodies = Bodies::new(&plan);
+        let ident: syn::Ident = syn::parse_quote!(Robot);
+        let forward = forward(description, &model, &plan, &bodies, &ident, "robot.yaml");
+        let source = readable_source(&forward.code).unwrap();
+        (forward, source)
+    }
+
+    #[test]
+    fn items_have_the_documented_shape() {
+        let (forward, source) = generate(&test_robots::kr210());
+        assert!(source.contains("impl ::dh_runtime::ForwardKinematics<6> for Robot"));
+        assert!(source.contains("pub const DOF: usize = 6;"));
+        assert!(source.contains("-> [::dh_runtime::nalgebra::Isometry3<f64>; 8]"));
+        assert!(source.contains("sin_cos: 6,"));
+        let reference: syn::File = syn::parse2(forward.reference).unwrap();
+        let text = quote! { #reference }.to_string();
+        assert!(text.contains("pub const DESCRIPTION : :: dh_runtime :: Description"));
+        assert!(text.contains("SYMBOLIC_LATEX"));
+    }
+
+    #[test]
+    fn every_generated_item_allows_the_literal_lints() {
+        let (forward, _) = generate(&test_robots::mixed());
+        let file: syn::File = syn::parse2(allow_generated_lints(forward.code).unwrap()).unwrap();
+        for item in &file.items {
+            let syn::Item::Impl(block) = item else {
+                panic!("only impl blocks are generated here");
+            };
+            assert!(block.attrs.iter().any(|a| a.path().is_ident("allow")));
         }
     }
 }
