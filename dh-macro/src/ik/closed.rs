@@ -20,6 +20,8 @@ fn geometry(arm: &SphericalWristArm) -> TokenStream {
     let shoulder_cross = v(&arm.shoulder_cross);
     let shoulder_dot = f(arm.shoulder_dot);
     let shoulder_height = f(arm.shoulder_height);
+    let shoulder_half_turn = arm.shoulder_half_turn;
+    let elbow_phase = f(arm.elbow_phase);
     let elbow_forearm = v(&arm.elbow_forearm);
     let elbow_forearm_turned = v(&arm.elbow_forearm_turned);
     let elbow_upper_arm = v(&arm.elbow_upper_arm);
@@ -50,11 +52,13 @@ fn geometry(arm: &SphericalWristArm) -> TokenStream {
             shoulder_cross: #shoulder_cross,
             shoulder_dot: #shoulder_dot,
             shoulder_height: #shoulder_height,
+            shoulder_half_turn: #shoulder_half_turn,
             elbow_forearm: #elbow_forearm,
             elbow_forearm_turned: #elbow_forearm_turned,
             elbow_upper_arm: #elbow_upper_arm,
             elbow_cos_coefficient: #elbow_cos_coefficient,
             elbow_sin_coefficient: #elbow_sin_coefficient,
+            elbow_phase: #elbow_phase,
             elbow_half_square_sum: #elbow_half_square_sum,
             elbow_r2: #elbow_r2,
             elbow_reach: (#near, #far),
@@ -114,7 +118,7 @@ pub fn emit(arm: &SphericalWristArm, ident: &syn::Ident) -> TokenStream {
             ) -> ::core::result::Result<[f64; 6], ::dh_runtime::IkError> {
                 static GEOMETRY: ::dh_runtime::ik::SphericalWristArm = #ident::INVERSE_GEOMETRY;
                 GEOMETRY.solve_nearest(pose, current, weights, |q| {
-                    <Self as ::dh_runtime::ForwardKinematics<6>>::forward(self, q)
+                    Self::forward_parts(q)
                 })
             }
         }
@@ -122,7 +126,7 @@ pub fn emit(arm: &SphericalWristArm, ident: &syn::Ident) -> TokenStream {
         impl ::dh_runtime::InverseKinematics<6> for #ident {
             /// Every solution within the joint limits, in closed form: shoulder × elbow × wrist
             /// branches (up to 8), each with every 2π-equivalent inside the limits, each branch
-            /// checked by forward kinematics (1e-9 m, 1e-9 rad). Order: shoulder, elbow, wrist
+            /// checked by the generated forward kinematics (1e-9 m, 1e-9 rad). Order: shoulder, elbow, wrist
             /// branch, then the equivalents in ascending lexicographic order. Singular joints
             /// (joint 1 with the wrist centre on axis 1, joint 4 at a wrist singularity) are 0.
             #[inline]
@@ -132,7 +136,7 @@ pub fn emit(arm: &SphericalWristArm, ident: &syn::Ident) -> TokenStream {
             ) -> ::core::result::Result<::dh_runtime::Solutions<6>, ::dh_runtime::IkError> {
                 static GEOMETRY: ::dh_runtime::ik::SphericalWristArm = #ident::INVERSE_GEOMETRY;
                 GEOMETRY.solve(pose, &[0.0; 6], |q| {
-                    <Self as ::dh_runtime::ForwardKinematics<6>>::forward(self, q)
+                    Self::forward_parts(q)
                 })
             }
 

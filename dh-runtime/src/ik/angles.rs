@@ -41,29 +41,57 @@ pub fn max_equivalents(lower: f64, upper: f64) -> usize {
     ((upper - lower + 2.0 * LIMIT_TOLERANCE) / TAU).floor() as usize + 1
 }
 
+/// The 2π-equivalents of `angle` inside `[lower, upper]` as an arithmetic progression: the smallest
+/// one and how many there are (step 2π; see [`equivalent`]). `None` limits mean the joint turns
+/// freely: the single value is `angle` wrapped into `(−π, π]`.
+#[inline(always)]
+pub fn equivalent_range(angle: f64, limits: Option<(f64, f64)>) -> (f64, usize) {
+    let Some((lower, upper)) = limits else {
+        return (wrap(angle), 1);
+    };
+    // Solver angles lie in (−π, π]: step by whole turns (no division, no floor) from there.
+    let base = if angle.abs() <= 4.0 * PI {
+        angle
+    } else {
+        wrap(angle)
+    };
+    let (low, high) = (lower - LIMIT_TOLERANCE, upper + LIMIT_TOLERANCE);
+    let mut first = base;
+    while first - TAU >= low {
+        first -= TAU;
+    }
+    while first < low {
+        first += TAU;
+    }
+    let mut count = 0;
+    let mut value = first;
+    while value <= high && count < MAX_EQUIVALENTS {
+        count += 1;
+        value += TAU;
+    }
+    (first, count)
+}
+
+/// Element `k` of a progression from [`equivalent_range`], clamped onto the limits (it may lie up
+/// to [`LIMIT_TOLERANCE`] outside them).
+#[inline(always)]
+pub fn equivalent(first: f64, k: usize, limits: Option<(f64, f64)>) -> f64 {
+    match limits {
+        Some((lower, upper)) => (first + TAU * k as f64).clamp(lower, upper),
+        None => first,
+    }
+}
+
 /// Writes every `angle + 2πk` inside `[lower, upper]` (ascending) into `out` and returns how many;
 /// `None` limits mean the joint turns freely, and the single value is `angle` wrapped into `(−π, π]`.
-#[inline]
 pub fn equivalents(
     angle: f64,
     limits: Option<(f64, f64)>,
     out: &mut [f64; MAX_EQUIVALENTS],
 ) -> usize {
-    let Some((lower, upper)) = limits else {
-        out[0] = wrap(angle);
-        return 1;
-    };
-    let first = ((lower - LIMIT_TOLERANCE - angle) / TAU).ceil();
-    let mut count = 0;
-    let mut k = first;
-    while count < MAX_EQUIVALENTS {
-        let value = angle + TAU * k;
-        if value > upper + LIMIT_TOLERANCE {
-            break;
-        }
-        out[count] = value.clamp(lower, upper);
-        count += 1;
-        k += 1.0;
+    let (first, count) = equivalent_range(angle, limits);
+    for (k, slot) in out.iter_mut().enumerate().take(count) {
+        *slot = equivalent(first, k, limits);
     }
     count
 }

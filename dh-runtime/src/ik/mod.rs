@@ -11,7 +11,7 @@ pub mod spherical_wrist;
 pub mod structure;
 pub mod subproblems;
 
-pub use spherical_wrist::SphericalWristArm;
+pub use spherical_wrist::{isometry_parts, SphericalWristArm};
 pub use structure::{analyse, NotClosedForm};
 
 #[cfg(test)]

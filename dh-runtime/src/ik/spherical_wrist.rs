@@ -13,9 +13,9 @@
 
 use std::borrow::Cow;
 
-use nalgebra::{Isometry3, Point3, Vector3};
+use nalgebra::{Isometry3, Matrix3, Point3, Vector3};
 
-use super::angles::{equivalents, nearest_outside, wrap, MAX_EQUIVALENTS};
+use super::angles::{equivalent, equivalent_range, nearest_outside, wrap};
 use super::subproblems::{harmonic, planar_rotation, rotate, Harmonic};
 use crate::{IkError, Solutions};
 
@@ -54,6 +54,9 @@ pub struct SphericalWristArm {
     pub shoulder_dot: f64,
     /// ω2 · (W0 − p1): the wrist centre's fixed height along axis 2 seen from axis 1.
     pub shoulder_height: f64,
+    /// Whether `shoulder_dot` and `shoulder_height` are exactly 0, so that the two shoulder
+    /// solutions are exactly half a turn apart.
+    pub shoulder_half_turn: bool,
     /// W0 − p3 perpendicular to axis 3 (the forearm in the plane of motion).
     pub elbow_forearm: [f64; 3],
     /// ω3 × `elbow_forearm`.
@@ -64,6 +67,8 @@ pub struct SphericalWristArm {
     pub elbow_cos_coefficient: f64,
     /// `elbow_upper_arm · elbow_forearm_turned` (the B of subproblem 3).
     pub elbow_sin_coefficient: f64,
+    /// atan2(B, A) of subproblem 3: the elbow pair is this ± β.
+    pub elbow_phase: f64,
     /// (|forearm|² + |upper arm|²) / 2.
     pub elbow_half_square_sum: f64,
     /// |forearm| · |upper arm|, squared.
@@ -109,15 +114,30 @@ fn half_turn(angle: f64) -> f64 {
     }
 }
 
-/// Whether `forward` reproduces `pose` within the verification tolerances.
+/// `pose` as (rotation matrix, translation): adapts an `Isometry3` forward kinematics to
+/// [`SphericalWristArm::solve`].
+#[inline]
+pub fn isometry_parts(pose: &Isometry3<f64>) -> (Matrix3<f64>, Vector3<f64>) {
+    (
+        pose.rotation.to_rotation_matrix().into_inner(),
+        pose.translation.vector,
+    )
+}
+
+/// The requested pose as forward kinematics produces it: rotation matrix and translation.
+struct Target {
+    rotation: Matrix3<f64>,
+    translation: Vector3<f64>,
+}
+
+/// Whether forward kinematics `(rotation, translation)` reproduces `target` within the tolerances.
 #[inline(always)]
-fn reproduces(pose: &Isometry3<f64>, reached: &Isometry3<f64>) -> bool {
-    let position = (reached.translation.vector - pose.translation.vector).norm_squared();
-    let (a, b) = (reached.rotation.coords, pose.rotation.coords);
-    // |qa ∓ qb| ≈ half the rotation angle between them (q and −q are the same rotation).
-    let half_angle = (a - b).norm_squared().min((a + b).norm_squared());
-    position <= VERIFY_POSITION_TOLERANCE * VERIFY_POSITION_TOLERANCE
-        && half_angle <= 0.25 * VERIFY_ANGLE_TOLERANCE * VERIFY_ANGLE_TOLERANCE
+fn reproduces(target: &Target, (rotation, translation): (Matrix3<f64>, Vector3<f64>)) -> bool {
+    // ‖R₁ − R₂‖²_F = 8 sin²(θ/2) ≈ 2θ² for the angle θ between the rotations.
+    let angle2 = 0.5 * (rotation - target.rotation).norm_squared();
+    let position2 = (translation - target.translation).norm_squared();
+    position2 <= VERIFY_POSITION_TOLERANCE * VERIFY_POSITION_TOLERANCE
+        && angle2 <= VERIFY_ANGLE_TOLERANCE * VERIFY_ANGLE_TOLERANCE
 }
 
 /// One arm branch: joints 1–3 and the tool's axis 6 and reference vector seen from frame 3.
@@ -132,7 +152,8 @@ struct ArmBranch {
 struct Failures {
     /// Smallest distance (metres) by which a branch missed the reach.
     reach_excess: Option<f64>,
-    /// The blocked branch with the smallest total limit violation: (total, worst joint, its value).
+    /// The blocked branch with the smallest total limit violation over all six joints:
+    /// (total, worst joint, its value).
     limit: Option<(f64, usize, f64)>,
 }
 
@@ -146,6 +167,10 @@ impl SphericalWristArm {
 
     /// Every solution within the joint limits, each checked with `forward` (see the module docs
     /// for the order). `seed` supplies the joint values kept at singularities.
+    ///
+    /// `forward` is the arm's forward kinematics as (rotation matrix, translation) of the tool;
+    /// a branch is returned only if it reproduces `pose` within [`VERIFY_POSITION_TOLERANCE`] and
+    /// [`VERIFY_ANGLE_TOLERANCE`] (its 2π-equivalents are the same pose).
     #[inline(always)]
     pub fn solve<F>(
         &self,
@@ -154,22 +179,43 @@ impl SphericalWristArm {
         forward: F,
     ) -> Result<Solutions<6>, IkError>
     where
-        F: Fn(&[f64; 6]) -> Isometry3<f64>,
+        F: Fn(&[f64; 6]) -> (Matrix3<f64>, Vector3<f64>),
     {
         crate::pose::validate(pose)?;
         let mut solutions = Solutions::new();
         let mut failures = Failures::default();
+        let target = Target {
+            rotation: pose.rotation.to_rotation_matrix().into_inner(),
+            translation: pose.translation.vector,
+        };
         let mut arms = [const { None::<ArmBranch> }; 4];
         self.arm_branches(pose, seed, &mut arms, &mut failures)?;
+        let mut arm_blocked = false;
         for arm in arms.iter().flatten() {
+            // An arm branch outside the limits of joints 1–3 needs no wrist.
+            if !self.within_limits(&arm.q) {
+                arm_blocked = true;
+                continue;
+            }
             let mut wrists = [[0.0; 3]; 2];
             let count = self.wrist_branches(arm, seed[3], &mut wrists);
             for wrist in &wrists[..count] {
                 let q = [arm.q[0], arm.q[1], arm.q[2], wrist[0], wrist[1], wrist[2]];
-                self.push_within_limits(pose, &q, &forward, &mut solutions, &mut failures);
+                self.push_within_limits(&target, &q, &forward, &mut solutions, &mut failures);
             }
         }
         if solutions.is_empty() {
+            if arm_blocked {
+                // Only on failure: score every branch over all six joints to name the joint.
+                for arm in arms.iter().flatten() {
+                    let mut wrists = [[0.0; 3]; 2];
+                    let count = self.wrist_branches(arm, seed[3], &mut wrists);
+                    for wrist in &wrists[..count] {
+                        let q = [arm.q[0], arm.q[1], arm.q[2], wrist[0], wrist[1], wrist[2]];
+                        self.record_blocked(&q, 0, &mut failures);
+                    }
+                }
+            }
             return Err(self.explain(&failures));
         }
         Ok(solutions)
@@ -186,7 +232,7 @@ impl SphericalWristArm {
         forward: F,
     ) -> Result<[f64; 6], IkError>
     where
-        F: Fn(&[f64; 6]) -> Isometry3<f64>,
+        F: Fn(&[f64; 6]) -> (Matrix3<f64>, Vector3<f64>),
     {
         if !current.iter().all(|x| x.is_finite()) {
             return Err(IkError::InvalidJoints {
@@ -253,6 +299,7 @@ impl SphericalWristArm {
         let forearm_turned = v(&self.elbow_forearm_turned);
         let upper_arm = v(&self.elbow_upper_arm);
         let mut slot = 0;
+        let mut first_q1 = 0.0;
         for (shoulder, &(c1, s1)) in shoulders[..shoulder_count].iter().enumerate() {
             let q1 = if shoulder_singular {
                 // Keep the seed's exact value rather than atan2 of its sine and cosine.
@@ -261,9 +308,13 @@ impl SphericalWristArm {
                 } else {
                     half_turn(wrap(seed[0]))
                 }
+            } else if shoulder == 1 && self.shoulder_half_turn {
+                // φ ± π/2: the second shoulder is the first turned by half a turn.
+                half_turn(first_q1)
             } else {
                 s1.atan2(c1)
             };
+            first_q1 = q1;
             // The wrist centre and the tool's directions with joint 1 undone.
             let x = p1 + rotate(&w1, c1, -s1, &u) - p2;
             let axis6_1 = rotate(&w1, c1, -s1, &axis6);
@@ -298,7 +349,15 @@ impl SphericalWristArm {
                     0
                 }
             };
-            for &(c3, s3) in &pair[..elbow_count] {
+            let mut first_q3 = 0.0;
+            for (elbow, &(c3, s3)) in pair[..elbow_count].iter().enumerate() {
+                // The elbow pair is φ3 ± β: the second is 2φ3 − the first.
+                let q3 = if elbow == 0 {
+                    s3.atan2(c3)
+                } else {
+                    wrap(2.0 * self.elbow_phase - first_q3)
+                };
+                first_q3 = q3;
                 // Joint 2: turn the elbow's wrist centre onto the target about axis 2.
                 let reached = forearm * c3 + forearm_turned * s3 - upper_arm;
                 let (rc, rs) = planar_rotation(&w2, &reached, &x);
@@ -314,7 +373,7 @@ impl SphericalWristArm {
                 let cos_sum = c2 * c3 - self.parallel_sign * s2 * s3;
                 let sin_sum = s2 * c3 + self.parallel_sign * c2 * s3;
                 out[slot] = Some(ArmBranch {
-                    q: [q1, q2, s3.atan2(c3)],
+                    q: [q1, q2, q3],
                     axis6: rotate(&w2, cos_sum, -sin_sum, &axis6_1),
                     reference: rotate(&w2, cos_sum, -sin_sum, &reference_1),
                 });
@@ -385,52 +444,31 @@ impl SphericalWristArm {
     #[inline(always)]
     fn push_within_limits<F>(
         &self,
-        pose: &Isometry3<f64>,
+        target: &Target,
         q: &[f64; 6],
         forward: &F,
         solutions: &mut Solutions<6>,
         failures: &mut Failures,
     ) where
-        F: Fn(&[f64; 6]) -> Isometry3<f64>,
+        F: Fn(&[f64; 6]) -> (Matrix3<f64>, Vector3<f64>),
     {
-        let mut values = [[0.0; MAX_EQUIVALENTS]; 6];
-        let mut counts = [0usize; 6];
-        // A blocked branch is scored by its total limit violation; its worst joint is reported.
-        let mut total_gap = 0.0;
-        let mut worst: Option<(f64, usize, f64)> = None;
-        for j in 0..6 {
-            counts[j] = equivalents(q[j], self.limits[j], &mut values[j]);
-            if counts[j] == 0 {
-                if let Some((lower, upper)) = self.limits[j] {
-                    let (gap, value) = nearest_outside(q[j], lower, upper);
-                    total_gap += gap;
-                    if worst.is_none_or(|(largest, _, _)| gap > largest) {
-                        worst = Some((gap, j, value));
-                    }
-                }
-            }
-        }
-        if let Some((_, joint, value)) = worst {
-            if failures.limit.is_none_or(|(best, _, _)| total_gap < best) {
-                failures.limit = Some((total_gap, joint, value));
-            }
+        if !self.record_blocked(q, 0, failures) {
             return;
         }
-        let first = [
-            values[0][0],
-            values[1][0],
-            values[2][0],
-            values[3][0],
-            values[4][0],
-            values[5][0],
-        ];
-        if !reproduces(pose, &forward(&first)) {
+        let mut firsts = [0.0; 6];
+        let mut counts = [0usize; 6];
+        for j in 0..6 {
+            (firsts[j], counts[j]) = equivalent_range(q[j], self.limits[j]);
+        }
+        let value = |j: usize, k: usize| equivalent(firsts[j], k, self.limits[j]);
+        let first = std::array::from_fn(|j| value(j, 0));
+        if !reproduces(target, forward(&first)) {
             return;
         }
         // Odometer over the equivalents, last joint fastest: ascending lexicographic order.
         let mut index = [0usize; 6];
+        let mut candidate = first;
         loop {
-            let candidate = std::array::from_fn(|j| values[j][index[j]]);
             if !solutions.push(candidate) {
                 return;
             }
@@ -438,13 +476,55 @@ impl SphericalWristArm {
             loop {
                 index[j] += 1;
                 if index[j] < counts[j] {
+                    candidate[j] = value(j, index[j]);
                     break;
                 }
                 index[j] = 0;
+                candidate[j] = first[j];
                 if j == 0 {
                     return;
                 }
                 j -= 1;
+            }
+        }
+    }
+
+    /// Whether joints `1..=values.len()` at `values` each have a 2π-equivalent within their limits.
+    #[inline(always)]
+    fn within_limits(&self, values: &[f64]) -> bool {
+        values
+            .iter()
+            .zip(&self.limits)
+            .all(|(&value, &limits)| equivalent_range(value, limits).1 > 0)
+    }
+
+    /// Whether joints `offset..offset + values.len()` at `values` each have a 2π-equivalent within
+    /// their limits; if not, records the branch in `failures` (scored by its total violation, with
+    /// its worst joint) and returns false.
+    #[inline(always)]
+    fn record_blocked(&self, values: &[f64], offset: usize, failures: &mut Failures) -> bool {
+        let mut total_gap = 0.0;
+        let mut worst: Option<(f64, usize, f64)> = None;
+        for (i, &value) in values.iter().enumerate() {
+            let j = offset + i;
+            let Some((lower, upper)) = self.limits[j] else {
+                continue;
+            };
+            if equivalent_range(value, self.limits[j]).1 == 0 {
+                let (gap, nearest) = nearest_outside(value, lower, upper);
+                total_gap += gap;
+                if worst.is_none_or(|(largest, _, _)| gap > largest) {
+                    worst = Some((gap, j, nearest));
+                }
+            }
+        }
+        match worst {
+            None => true,
+            Some((_, joint, value)) => {
+                if failures.limit.is_none_or(|(best, _, _)| total_gap < best) {
+                    failures.limit = Some((total_gap, joint, value));
+                }
+                false
             }
         }
     }

@@ -242,9 +242,9 @@ pub fn analyse(description: &Description) -> Result<SphericalWristArm, NotClosed
         w4.dot(&w5).abs() < STRUCTURE_TOLERANCE && w4.cross(&w6).norm() < STRUCTURE_TOLERANCE;
 
     // The two shoulder solutions are φ ± π/2, half a turn apart, when D of subproblem 4 is 0.
-    let shoulder_half_turn =
+    let nearly_half_turn =
         shoulder_dot.abs() < STRUCTURE_TOLERANCE && shoulder_height.abs() < STRUCTURE_TOLERANCE;
-    let most = most_solutions(&limits, shoulder_half_turn, half_turn_flip);
+    let most = most_solutions(&limits, nearly_half_turn, half_turn_flip);
     if most > Solutions::<6>::CAPACITY {
         return Err(NotClosedForm {
             reason: format!(
@@ -265,11 +265,15 @@ pub fn analyse(description: &Description) -> Result<SphericalWristArm, NotClosed
         shoulder_cross: array(snap(a1.direction.cross(&a2.direction))),
         shoulder_dot,
         shoulder_height,
+        shoulder_half_turn: shoulder_dot == 0.0 && shoulder_height == 0.0,
         elbow_forearm: array(forearm),
         elbow_forearm_turned: array(forearm_turned),
         elbow_upper_arm: array(upper_arm),
         elbow_cos_coefficient: upper_arm.dot(&forearm),
         elbow_sin_coefficient: upper_arm.dot(&forearm_turned),
+        elbow_phase: upper_arm
+            .dot(&forearm_turned)
+            .atan2(upper_arm.dot(&forearm)),
         elbow_half_square_sum: 0.5 * (u2 + v2),
         elbow_r2: u2 * v2,
         elbow_reach: ((u - v).abs(), u + v),

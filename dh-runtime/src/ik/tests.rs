@@ -89,7 +89,9 @@ fn kr210_round_trip_against_the_chain() {
             continue;
         }
         let pose = forward(&source);
-        let solutions = arm.solve(&pose, &[0.0; 6], forward).unwrap();
+        let solutions = arm
+            .solve(&pose, &[0.0; 6], |q| super::isometry_parts(&forward(q)))
+            .unwrap();
         assert!(solutions.len() >= 2 && solutions.len() <= 64);
         let found = solutions
             .iter()
@@ -114,7 +116,11 @@ fn kr210_wrist_singularity_keeps_the_seed() {
     let source = [0.3, 0.2, -0.4, 1.0, 0.0, 0.5];
     let pose = forward(&source);
     let seed = [0.3, 0.2, -0.4, 0.7, 0.0, 0.0];
-    let nearest = arm.solve_nearest(&pose, &seed, &[1.0; 6], forward).unwrap();
+    let nearest = arm
+        .solve_nearest(&pose, &seed, &[1.0; 6], |q| {
+            super::isometry_parts(&forward(q))
+        })
+        .unwrap();
     assert!((nearest[3] - 0.7).abs() < 1e-12, "{nearest:?}");
     assert!((nearest[3] + nearest[5] - 1.5).abs() < 1e-9, "{nearest:?}");
     let (position, angle) = pose_distance(&forward(&nearest), &pose);
@@ -128,7 +134,7 @@ fn kr210_out_of_reach_says_how_far() {
     let chain = Chain::new(&description);
     let forward = |q: &[f64; 6]| chain.end_pose(q).unwrap();
     let pose = Isometry3::translation(10.0, 0.0, 1.0);
-    match arm.solve(&pose, &[0.0; 6], forward) {
+    match arm.solve(&pose, &[0.0; 6], |q| super::isometry_parts(&forward(q))) {
         Err(IkError::Unreachable { distance }) => {
             assert!(distance > 5.0 && distance < 10.0, "{distance}")
         }

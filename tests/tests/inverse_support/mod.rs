@@ -4,7 +4,7 @@
 
 #![allow(dead_code)]
 
-use dh_runtime::ik::{analyse, SphericalWristArm};
+use dh_runtime::ik::{analyse, isometry_parts, SphericalWristArm};
 use dh_runtime::nalgebra::Isometry3;
 use dh_runtime::rng::SplitMix64;
 use dh_runtime::{
@@ -43,7 +43,8 @@ impl ForwardKinematics<6> for RuntimeArm {
 
 impl InverseKinematics<6> for RuntimeArm {
     fn inverse(&self, pose: &Isometry3<f64>) -> Result<Solutions<6>, IkError> {
-        self.arm.solve(pose, &[0.0; 6], |q| self.chain.forward(q))
+        self.arm
+            .solve(pose, &[0.0; 6], |q| isometry_parts(&self.chain.forward(q)))
     }
 
     fn inverse_nearest(
@@ -51,8 +52,9 @@ impl InverseKinematics<6> for RuntimeArm {
         pose: &Isometry3<f64>,
         current: &[f64; 6],
     ) -> Result<[f64; 6], IkError> {
-        self.arm
-            .solve_nearest(pose, current, &[1.0; 6], |q| self.chain.forward(q))
+        self.arm.solve_nearest(pose, current, &[1.0; 6], |q| {
+            isometry_parts(&self.chain.forward(q))
+        })
     }
 }
 
