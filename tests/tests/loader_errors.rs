@@ -109,6 +109,21 @@ fn kr210_loads_to_the_writeup_table() {
 }
 
 #[test]
+fn byte_order_mark_and_crlf_line_ends_are_accepted() {
+    let kr210 = include_str!("../../robots/kr210.yaml");
+    let reference = load(kr210).unwrap_or_else(|e| panic!("{e}"));
+    let with_bom = format!("\u{feff}{kr210}");
+    assert_eq!(load(&with_bom).unwrap_or_else(|e| panic!("{e}")), reference);
+    let crlf = kr210.replace('\n', "\r\n");
+    assert_eq!(load(&crlf).unwrap_or_else(|e| panic!("{e}")), reference);
+    let crlf_bad =
+        with_second_row("- { alpha: pi//2, a: 0, d: 0, theta: q2 }").replace('\n', "\r\n");
+    let (_, rendered) = rejected(&crlf_bad);
+    assert_located(&rendered, 4, 17, "joints[2].alpha", &["found `pi//2`"]);
+    assert!(!rendered.contains('\r'), "{rendered:?}");
+}
+
+#[test]
 fn joint_variable_forms_and_defaults() {
     let robot = load(
         "name: forms\n\

@@ -134,6 +134,9 @@ impl Description {
     /// # Ok::<(), dh_runtime::LoadError>(())
     /// ```
     pub fn from_yaml_str(source: &str, origin: &str) -> Result<Description, LoadError> {
+        // yaml-rust2 rejects a byte-order mark, which editors write and hide; columns then count
+        // from the first visible character, as the user sees them.
+        let source = source.strip_prefix('\u{feff}').unwrap_or(source);
         let tree = yaml::parse(source);
         let mut diagnostics: Vec<Diagnostic> = Vec::new();
         if tree.syntax_error {
