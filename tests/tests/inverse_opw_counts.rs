@@ -96,7 +96,7 @@ fn compare<K: InverseKinematics<6>>(ours: &K, file: &str, peer: OpwPeer, seed: u
     }
     eprintln!("{file}: {reachable} of {POSES} poses reachable within the limits, {total_solutions} solutions modulo 2π");
     // Both halves contribute: the FK half is always reachable, and the box half is mostly not.
-    assert!(reachable >= POSES / 2 && reachable < POSES, "{reachable}");
+    assert!((POSES / 2..POSES).contains(&reachable), "{reachable}");
 }
 
 #[test]
