@@ -37,6 +37,13 @@ impl std::error::Error for NotClosedForm {}
 const HOW_TO_PROCEED: &str =
     "write `ik: numeric` (the runtime's numeric solver, seeded by `current`) or `ik: none` in the robot's YAML file";
 
+/// A length for a message: micrometre resolution, no trailing zeros (`0.09465 m`).
+fn metres(x: f64) -> String {
+    let text = format!("{x:.6}");
+    let text = text.trim_end_matches('0').trim_end_matches('.');
+    format!("{text} m")
+}
+
 fn refuse(found: String) -> NotClosedForm {
     NotClosedForm {
         reason: format!(
@@ -165,7 +172,8 @@ pub fn analyse(description: &Description) -> Result<SphericalWristArm, NotClosed
         }
         (length, Some(_)) if length > STRUCTURE_TOLERANCE => {
             return Err(refuse(format!(
-                "joint axes 4, 5, 6 do not meet: the common normal of 4 and 5 is {length} m"
+                "joint axes 4, 5, 6 do not meet: the common normal of 4 and 5 is {}",
+                metres(length)
             )))
         }
         (_, Some(point)) => point,
@@ -179,8 +187,10 @@ pub fn analyse(description: &Description) -> Result<SphericalWristArm, NotClosed
     if off > STRUCTURE_TOLERANCE {
         let (normal56, _) = common_normal(&a5, &a6);
         return Err(refuse(format!(
-            "joint axes 4, 5, 6 do not meet: axis 6 passes {off} m from the point where axes 4 and 5 \
-             meet (the common normal of 5 and 6 is {normal56} m)"
+            "joint axes 4, 5, 6 do not meet: axis 6 passes {} from the point where axes 4 and 5 \
+             meet (the common normal of 5 and 6 is {})",
+            metres(off),
+            metres(normal56)
         )));
     }
     let wrist_centre_zero = snap(wrist_centre_zero);

@@ -153,3 +153,17 @@ fn offset_wrist_is_refused_with_the_common_normal() {
     );
     assert!(error.reason.contains("ik: numeric"), "{error}");
 }
+
+#[test]
+fn refusal_names_the_distance_in_plain_metres() {
+    let mut description = kr210();
+    // Move axis 6 off the wrist centre by 0.09465 m (a UR-style wrist).
+    description.joints.to_mut()[5].a = 0.09465;
+    let error = analyse(&description).unwrap_err();
+    assert!(
+        error
+            .reason
+            .contains("the common normal of 5 and 6 is 0.09465 m"),
+        "{error}"
+    );
+}
