@@ -1,9 +1,18 @@
 //! Loading a [`Description`] from YAML, with located errors.
 //!
-//! The text is parsed by yaml-rust2 into a tree of located nodes ([`yaml`]), its values are
-//! evaluated as constant expressions ([`expr`]), and the whole is checked against the format
-//! ([`validate`]). Every independent problem becomes a [`Diagnostic`]; a [`LoadError`] holds them
-//! all, in file order, and renders them like rustc does ([`render`]).
+//! The format (see `robots/kr210.yaml`): `name`, `convention` (`modified`, the default, or
+//! `standard`), `ik` (`closed`, the default, `numeric` or `none`), `joints` (base to tip, at most
+//! [`MAX_JOINTS`]; each a mapping of `alpha`, `a`, `d`, `theta` and optional `name`, `type`,
+//! `limits: [lower, upper]` and `velocity`), and optional `base` and `tool` lists of single-key
+//! transforms `tx ty tz rx ry rz`. Values are numbers or constant expressions with `pi`, a `deg`
+//! suffix, unary minus, `+ - * /` and parentheses, in metres and radians. Row i's joint variable
+//! `q<i>` appears once, as `±q<i>` plus or minus a constant, in `theta` (revolute) or `d`
+//! (prismatic).
+//!
+//! Inside, yaml-rust2's events become a tree of located nodes (`yaml.rs`), values are evaluated
+//! as constant expressions (`expr.rs`) and checked against the format (`validate/`). Every
+//! independent problem becomes a [`Diagnostic`]; a [`LoadError`] holds them all, in file order,
+//! and renders them like rustc does (`render.rs`). serde_yaml is used only in `libyaml.rs`.
 
 mod expr;
 mod libyaml;
