@@ -8,7 +8,7 @@ use robots::registry::{self, ForwardCheck, InverseCheck, Robot};
 use serde_json::{json, Value};
 
 use crate::error::CliError;
-use crate::output;
+use crate::output::{self, outln};
 
 /// Samples per batch: the bar moves between batches, each batch drawn from its own seed.
 const BATCH: usize = 500;
@@ -17,6 +17,9 @@ const BATCH: usize = 500;
 pub fn run(robot: &str, samples: usize, seed: u64, json: bool) -> Result<ExitCode, CliError> {
     let robot = registry::find(robot)?;
     let robot = robot.as_ref();
+    if samples == 0 {
+        return Err(CliError::Usage("--samples must be at least 1".into()));
+    }
     let batches = samples.div_ceil(BATCH);
     let total = 2 * samples;
     let bar = ProgressBar::new(total as u64);
@@ -61,14 +64,14 @@ pub fn run(robot: &str, samples: usize, seed: u64, json: bool) -> Result<ExitCod
 }
 
 fn print_text(robot: &dyn Robot, forward: Option<&ForwardCheck>, inverse: Option<&InverseCheck>) {
-    println!(
+    outln!(
         "{} ({}): generated forward kinematics and {} inverse kinematics against the numeric chain",
         robot.description().name,
         robot.name(),
         ik_kind(robot)
     );
     if let Some(f) = forward {
-        println!(
+        outln!(
             "forward: {} samples, worst error {} m, {} rad",
             f.samples,
             output::sci(f.worst_position),
@@ -79,7 +82,7 @@ fn print_text(robot: &dyn Robot, forward: Option<&ForwardCheck>, inverse: Option
         Some(i) => {
             let checked = i.checked();
             let found = checked - i.misses;
-            println!(
+            outln!(
                 "inverse: {checked} round trips ({} skipped near the wrist singularity): source found \
                  in {found} ({:.3}%), nearest returned it in {} ({:.3}%)",
                 i.skipped,
@@ -87,7 +90,7 @@ fn print_text(robot: &dyn Robot, forward: Option<&ForwardCheck>, inverse: Option
                 checked - i.nearest_misses,
                 percent(checked - i.nearest_misses, checked)
             );
-            println!(
+            outln!(
                 "         {} solutions ({:.2} per pose), {} outside limits, {} errors; \
                  worst error {} m, {} rad",
                 i.solutions,
@@ -98,13 +101,13 @@ fn print_text(robot: &dyn Robot, forward: Option<&ForwardCheck>, inverse: Option
                 output::sci(i.worst_orientation)
             );
             if let Some(q) = &i.first_miss {
-                println!("         first miss at q = {q:?}");
+                outln!("         first miss at q = {q:?}");
             }
             if let Some(e) = &i.first_error {
-                println!("         first error: {e}");
+                outln!("         first error: {e}");
             }
         }
-        None => println!("inverse: none (the description says `ik: none`)"),
+        None => outln!("inverse: not checked"),
     }
 }
 

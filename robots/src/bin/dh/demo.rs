@@ -14,7 +14,7 @@ use dh_runtime::nalgebra::{Point3, Vector3};
 use robots::registry::{self, Robot};
 
 use crate::error::CliError;
-use crate::output;
+use crate::output::{self, out, outln};
 use crate::plot::{self, ArmSnapshot, JointPanel};
 use crate::trajectory::{self, Stage, Waypoint};
 
@@ -86,8 +86,8 @@ pub fn run(out: &Path) -> Result<ExitCode, CliError> {
     draw_joints(robot, &waypoints, &steps, &joints_path)?;
     draw_arm(robot, &waypoints, &steps, &arm_path)?;
 
-    print!("{}", summary(robot, &waypoints, &steps));
-    println!(
+    out!("{}", summary(robot, &waypoints, &steps));
+    outln!(
         "wrote {}, {} and {}",
         csv_path.display(),
         joints_path.display(),

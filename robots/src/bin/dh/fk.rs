@@ -6,7 +6,7 @@ use robots::registry;
 use serde_json::json;
 
 use crate::error::CliError;
-use crate::output::{self, AngleUnit};
+use crate::output::{self, out, outln, AngleUnit};
 
 /// Prints the tool pose of `robot` at `q` (revolute values in `unit`).
 pub fn run(robot: &str, q: &[f64], unit: AngleUnit, json: bool) -> Result<ExitCode, CliError> {
@@ -20,12 +20,12 @@ pub fn run(robot: &str, q: &[f64], unit: AngleUnit, json: bool) -> Result<ExitCo
             "pose": output::pose_json(&pose),
         }));
     } else {
-        println!(
+        outln!(
             "{} ({}), tool pose:",
             robot.description().name,
             robot.name()
         );
-        print!("{}", output::pose_text(&pose, unit));
+        out!("{}", output::pose_text(&pose, unit));
     }
     Ok(ExitCode::SUCCESS)
 }

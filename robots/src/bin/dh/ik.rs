@@ -8,7 +8,7 @@ use robots::registry::{self, Robot};
 use serde_json::{json, Value};
 
 use crate::error::CliError;
-use crate::output::{self, AngleUnit};
+use crate::output::{self, outln, AngleUnit};
 
 /// How the pose was given on the command line (clap has checked the counts).
 pub enum PoseRequest {
@@ -95,7 +95,7 @@ pub fn run(
 }
 
 fn print_table(robot: &dyn Robot, rows: &[Row], nearest: Option<&Row>, unit: AngleUnit) {
-    println!(
+    outln!(
         "{} ({}): {} solution{} within the joint limits (joint values in {})",
         robot.description().name,
         robot.name(),
@@ -108,7 +108,7 @@ fn print_table(robot: &dyn Robot, rows: &[Row], nearest: Option<&Row>, unit: Ang
         header.push_str(&format!(" {name:>10}"));
     }
     header.push_str("  shoulder elbow wrist     pos err   rot err");
-    println!("{header}");
+    outln!("{header}");
     let line = |label: String, r: &Row| {
         let mut text = format!("{label:>3}");
         for v in output::joints_to_unit(robot, &r.q, unit) {
@@ -136,11 +136,11 @@ fn print_table(robot: &dyn Robot, rows: &[Row], nearest: Option<&Row>, unit: Ang
         } else {
             ""
         };
-        println!("{}", line(format!("{}{mark}", i + 1), r));
+        outln!("{}", line(format!("{}{mark}", i + 1), r));
     }
     if let Some(n) = nearest {
-        println!("nearest to the given joints:");
-        println!("{}", line("->".into(), n));
+        outln!("nearest to the given joints:");
+        outln!("{}", line("->".into(), n));
     }
 }
 

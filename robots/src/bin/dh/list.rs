@@ -6,17 +6,18 @@ use dh_runtime::IkMode;
 use robots::registry;
 
 use crate::error::CliError;
+use crate::output::outln;
 
 /// Prints one line per built-in robot: its name, joint count, kind of IK and full name.
 pub fn run() -> Result<ExitCode, CliError> {
-    println!("{:<10} {:>3}  {:<8} description", "name", "dof", "ik");
+    outln!("{:<10} {:>3}  {:<8} description", "name", "dof", "ik");
     for robot in registry::builtin() {
         let ik = match robot.description().ik {
             IkMode::Closed => "closed",
             IkMode::Numeric => "numeric",
             IkMode::None => "none",
         };
-        println!(
+        outln!(
             "{:<10} {:>3}  {:<8} {}",
             robot.name(),
             robot.dof(),

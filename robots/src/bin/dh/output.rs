@@ -131,7 +131,7 @@ pub fn pose_json(pose: &Isometry3<f64>) -> Value {
 /// Prints `value` as pretty JSON.
 pub fn print_json(value: &Value) {
     // Serialising a `Value` cannot fail.
-    println!(
+    outln!(
         "{}",
         serde_json::to_string_pretty(value).unwrap_or_default()
     );
@@ -160,3 +160,45 @@ pub fn csv_number(v: f64) -> String {
         format!("{v:e}")
     }
 }
+
+/// Writes to standard output; when the reader has gone (`dh show kr210 --format rust | head`) the
+/// program ends quietly with success, as a tool killed by SIGPIPE would, instead of panicking the
+/// way `print!` does.
+pub fn write_stdout(args: std::fmt::Arguments<'_>, newline: bool) {
+    use std::io::Write as _;
+    let mut out = std::io::stdout().lock();
+    let result = out
+        .write_fmt(args)
+        .and_then(|()| {
+            if newline {
+                out.write_all(b"\n")
+            } else {
+                Ok(())
+            }
+        })
+        .and_then(|()| out.flush());
+    match result {
+        Ok(()) => {}
+        Err(e) if e.kind() == std::io::ErrorKind::BrokenPipe => std::process::exit(0),
+        Err(e) => {
+            eprintln!("error: cannot write to standard output: {e}");
+            std::process::exit(1);
+        }
+    }
+}
+
+/// `println!` through [`write_stdout`].
+macro_rules! outln {
+    ($($arg:tt)*) => {
+        $crate::output::write_stdout(format_args!($($arg)*), true)
+    };
+}
+
+/// `print!` through [`write_stdout`].
+macro_rules! out {
+    ($($arg:tt)*) => {
+        $crate::output::write_stdout(format_args!($($arg)*), false)
+    };
+}
+
+pub(crate) use {out, outln};

@@ -9,6 +9,7 @@ use dh_runtime::{Convention, Description, Elementary, Joint, JointKind};
 use robots::registry;
 
 use crate::error::CliError;
+use crate::output::{out, outln};
 
 /// What `dh show` prints.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
@@ -29,15 +30,15 @@ pub fn run(robot: &str, format: Format) -> Result<ExitCode, CliError> {
     let robot = robot.as_ref();
     match format {
         Format::Text => {
-            print!("{}", text_table(robot.description()));
-            println!("\n{}", robot.symbolic_text().trim_end());
+            out!("{}", text_table(robot.description()));
+            outln!("\n{}", robot.symbolic_text().trim_end());
         }
         Format::Markdown => {
-            print!("{}", markdown_table(robot.description()));
-            println!("\n```text\n{}\n```", robot.symbolic_text().trim_end());
+            out!("{}", markdown_table(robot.description()));
+            outln!("\n```text\n{}\n```", robot.symbolic_text().trim_end());
         }
-        Format::Latex => println!("{}", robot.symbolic_latex().trim_end()),
-        Format::Rust => println!("{}", robot.generated_source().trim_end()),
+        Format::Latex => outln!("{}", robot.symbolic_latex().trim_end()),
+        Format::Rust => outln!("{}", robot.generated_source().trim_end()),
     }
     Ok(ExitCode::SUCCESS)
 }

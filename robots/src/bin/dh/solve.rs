@@ -11,7 +11,7 @@ use indicatif::{ProgressBar, ProgressStyle};
 use robots::registry;
 
 use crate::error::CliError;
-use crate::output;
+use crate::output::{self, out};
 use crate::poses;
 
 /// Files with at least this many poses get a progress bar (on a terminal).
@@ -90,7 +90,7 @@ pub fn run(robot: &str, poses: &Path, out: Option<&Path>) -> Result<ExitCode, Cl
 
     match out {
         Some(path) => std::fs::write(path, &csv).map_err(|e| CliError::io(path, e))?,
-        None => print!("{csv}"),
+        None => out!("{csv}"),
     }
     let per_pose = if solved + failed > 0 {
         solve_time.as_secs_f64() * 1e6 / (solved + failed) as f64
