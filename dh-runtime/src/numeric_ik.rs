@@ -429,14 +429,22 @@ fn polish(
     }
 }
 
-/// Writes Δq = J̃ᵀ (J̃ J̃ᵀ + λ I)⁻¹ ẽ over the free joints into `work.step` (zero for frozen ones);
-/// `false` if the 6 × 6 system could not be factored.
+/// Writes the damped least-squares step over the free joints into `work.step` (zero for frozen
+/// ones); `false` if the system could not be factored.
+///
+/// With six or more joints it solves the 6 × 6 form Δq = J̃ᵀ (J̃ J̃ᵀ + λ I)⁻¹ ẽ. With fewer, J̃ J̃ᵀ is
+/// rank-deficient and, at small λ, the part of ẽ outside J̃'s range would be divided by λ and leak
+/// back through rounding; there the equivalent N × N form (J̃ᵀ J̃ + λ I) Δq = J̃ᵀ ẽ is solved instead,
+/// embedded in a 6 × 6 matrix with unit padding so that it stays on the stack.
 fn damped_step(
     work: &mut Work<'_>,
     weights: &Vector6<f64>,
     error: &Vector6<f64>,
     damping: f64,
 ) -> bool {
+    if work.columns.len() < 6 {
+        return damped_step_few_joints(work, weights, error, damping);
+    }
     let mut normal = Matrix6::identity() * damping;
     for (column, &free) in work.columns.iter().zip(work.free.iter()) {
         if free {
@@ -459,6 +467,41 @@ fn damped_step(
         } else {
             0.0
         };
+    }
+    work.step.iter().all(|s| s.is_finite())
+}
+
+/// The N × N form of [`damped_step`] for N < 6 joints.
+fn damped_step_few_joints(
+    work: &mut Work<'_>,
+    weights: &Vector6<f64>,
+    error: &Vector6<f64>,
+    damping: f64,
+) -> bool {
+    let n = work.columns.len();
+    // Unused rows and frozen joints keep a unit diagonal and a zero right-hand side: their step is 0.
+    let mut normal = Matrix6::identity();
+    let mut gradient = Vector6::zeros();
+    for i in 0..n {
+        if !work.free[i] {
+            continue;
+        }
+        let wi = work.columns[i].component_mul(weights);
+        // `error` is already weighted: this is (J̃ᵀ ẽ)ᵢ.
+        gradient[i] = wi.dot(error);
+        for j in 0..n {
+            if work.free[j] {
+                normal[(i, j)] = wi.dot(&work.columns[j].component_mul(weights));
+            }
+        }
+        normal[(i, i)] += damping;
+    }
+    let Some(cholesky) = normal.cholesky() else {
+        return false;
+    };
+    let step = cholesky.solve(&gradient);
+    for (i, s) in work.step.iter_mut().enumerate() {
+        *s = step[i];
     }
     work.step.iter().all(|s| s.is_finite())
 }

@@ -208,6 +208,20 @@ fn arms_with_a_prismatic_joint_converge() {
 }
 
 #[test]
+fn five_joint_arm_reaches_its_own_poses() {
+    // Fewer than six joints: the 6 × 6 damped system still gives the least-squares step, and poses
+    // the arm can reach are reached exactly.
+    let five = IRREGULAR.replace("  - { alpha: pi/2,  a: 0,    d: 0.1,  theta: q6 }\n", "");
+    let chain = Chain::new(&Description::from_yaml_str(&five, "five joints").unwrap());
+    assert_eq!(chain.dof(), 5);
+    // No determinant to compare sides of a singular surface by: treat every source near one
+    // (smallest singular value below 0.05) as possibly across.
+    let regular =
+        |q: &[f64; 5], _: &[f64; 5]| chain.jacobian(q).unwrap().singular_values().min() > 0.05;
+    assert_converges_from_nearby_seeds::<5>(&chain, 2000, 0.1, regular);
+}
+
+#[test]
 fn dynamic_and_fixed_solvers_agree() {
     let chain = robot("kr210.yaml");
     let fixed = FixedChain::<6>::new(chain.clone()).unwrap();
