@@ -4,8 +4,9 @@
 //! Each iteration solves the damped normal equations in their 6 × 6 form,
 //! Δq = J̃ᵀ (J̃ J̃ᵀ + λ I)⁻¹ ẽ, where J̃ and ẽ are the geometric Jacobian and the pose error (position
 //! difference, then the rotation vector of R_target·R⁻¹, both in the world frame) scaled by the
-//! position and orientation weights. The 6 × 6 form works for any joint count (redundant 7-joint arms
-//! get the minimum-norm step) and keeps every matrix on the stack. A step that lowers the weighted error
+//! position and orientation weights. The 6 × 6 form serves six or more joints (redundant 7-joint arms
+//! get the minimum-norm step); arms with fewer solve the equivalent N × N form (J̃ᵀ J̃ + λ I) Δq = J̃ᵀ ẽ.
+//! Either way every matrix is on the stack. A step that lowers the weighted error
 //! is taken and λ shrinks; otherwise λ grows and the step is retried. Each candidate is clamped into the
 //! joint limits, and a joint held at a limit by a step that would push it further out is frozen for
 //! that step, so the others keep moving.
