@@ -83,6 +83,9 @@ const TOKENS: &[&str] = &[
     "revolute",
     "prismatic",
     "standard",
+    "|\n  1\n  2\n",
+    ">-\n  q1\n",
+    "\"a\\nb\"",
     "joints:",
     "tool:",
     "base:",
@@ -137,6 +140,11 @@ fn check_error(error: &LoadError) -> Result<(), TestCaseError> {
         prop_assert!(diagnostic.column >= 1, "unplaced: {diagnostic:?}");
         prop_assert!(diagnostic.width >= 1);
         prop_assert!(!diagnostic.message.is_empty());
+        prop_assert!(!diagnostic.message.contains('\n'), "{diagnostic:?}");
+        prop_assert!(diagnostic
+            .label
+            .as_ref()
+            .is_none_or(|label| !label.contains('\n')));
         prop_assert!(
             diagnostic.source_line.is_some(),
             "no source line: {diagnostic:?}"

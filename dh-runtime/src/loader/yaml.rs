@@ -115,14 +115,27 @@ impl Node {
 }
 
 /// A value quoted in a message, shortened if long.
+/// Line breaks and other control characters are shown escaped, so that a message stays one line.
 pub(crate) fn quoted(text: &str) -> String {
     const LONGEST: usize = 40;
     let text = text.trim();
-    if text.chars().count() > LONGEST {
-        format!("`{}…`", text.chars().take(LONGEST).collect::<String>())
+    let shown: String = text
+        .chars()
+        .take(LONGEST)
+        .map(|c| {
+            if c.is_control() {
+                c.escape_default().to_string()
+            } else {
+                c.to_string()
+            }
+        })
+        .collect();
+    let ellipsis = if text.chars().count() > LONGEST {
+        "…"
     } else {
-        format!("`{text}`")
-    }
+        ""
+    };
+    format!("`{shown}{ellipsis}`")
 }
 
 /// A problem found while building the tree.
@@ -437,6 +450,13 @@ mod tests {
         assert_eq!(parse("a: !!float 1\n").problems.len(), 1);
         let tree = parse("a: 1\n---\nb: 2\n");
         assert!(tree.problems[0].message.contains("second"));
+    }
+
+    #[test]
+    fn quoting_keeps_messages_on_one_line() {
+        assert_eq!(quoted(" pi//2 "), "`pi//2`");
+        assert_eq!(quoted("a\nb\t"), "`a\\nb`");
+        assert_eq!(quoted(&"x".repeat(50)), format!("`{}…`", "x".repeat(40)));
     }
 
     #[test]

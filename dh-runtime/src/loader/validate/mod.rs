@@ -337,17 +337,24 @@ impl Validator {
     /// A non-empty text value.
     fn text(&mut self, node: &Node, key: &str) -> Option<String> {
         match node {
-            Node::Scalar(scalar) if !scalar.text.trim().is_empty() => Some(scalar.text.clone()),
-            Node::Invalid { .. } => None,
-            _ => {
-                let found = match node {
-                    Node::Scalar(_) => "nothing".to_string(),
-                    other => other.found().to_string(),
-                };
+            Node::Scalar(scalar) if scalar.text.chars().any(char::is_control) => {
                 self.push(located(
                     node,
                     key,
-                    format!("expected a name for `{key}`, found {found}"),
+                    format!(
+                        "expected a name on one line for `{key}`, found {}",
+                        node.found()
+                    ),
+                ));
+                None
+            }
+            Node::Scalar(scalar) if !scalar.text.trim().is_empty() => Some(scalar.text.clone()),
+            Node::Invalid { .. } => None,
+            _ => {
+                self.push(located(
+                    node,
+                    key,
+                    format!("expected a name for `{key}`, found {}", node.found()),
                 ));
                 None
             }
