@@ -41,6 +41,11 @@ pub fn run(out: &Path) -> Result<ExitCode, CliError> {
     let mut current = vec![0.0; dof];
     let mut first_previous = vec![0.0; dof];
     let mut solution = vec![0.0; dof];
+    // One untimed solve first, so that page faults and cold caches do not count as solver time.
+    if let Some(first) = waypoints.first() {
+        let _ = robot.inverse_nearest(&first.pose, &current, &mut solution);
+        let _ = robot.inverse(&first.pose);
+    }
     for (i, waypoint) in waypoints.iter().enumerate() {
         let start = Instant::now();
         let nearest = robot.inverse_nearest(&waypoint.pose, &current, &mut solution);
