@@ -5,6 +5,11 @@
 //! nesting level) and refuses nesting deeper than [`MAX_NESTING`], so no input can overflow the
 //! stack. Mappings keep every entry in file order, duplicates included, so that the validator can
 //! report them.
+//!
+//! Why not marked-yaml, which gives nodes with spans: it builds them through yaml-rust2's
+//! recursive `Parser::load`, which overflows the stack (an abort, not a catchable panic) on
+//! 100 000 nested `- `; its scalars carry only a start mark; and its mappings keep one entry per
+//! key, so a duplicated key could not be reported.
 
 use yaml_rust2::parser::{Event, Parser};
 use yaml_rust2::scanner::{Marker, TScalarStyle};
