@@ -4,6 +4,10 @@ use std::fmt;
 
 /// Operation counts of a generated function, as `dh-macro` emitted it (before the optimiser).
 ///
+/// For a robot's `OP_COUNTS` the function is `forward_parts`: the tool pose as a rotation matrix and
+/// a translation. The conversion of the matrix to a unit quaternion that `forward` adds (one square
+/// root, one division and a handful of multiplications, in nalgebra) is not counted.
+///
 /// ```
 /// use dh_runtime::OpCounts;
 /// let counts = OpCounts { sin_cos: 6, multiplications: 49, additions: 25 };

@@ -145,7 +145,8 @@ pub fn forward(
             pub const JOINT_NAMES: [&'static str; #n] = [#(#names),*];
             #[doc = #limits_doc]
             pub const LIMITS: [::core::option::Option<::dh_runtime::Limits>; #n] = [#(#limits),*];
-            /// What one evaluation of the tool pose costs, as emitted.
+            /// What one evaluation of the tool pose (`forward_parts`) costs, as emitted; the
+            /// quaternion conversion in `forward` is not counted.
             pub const OP_COUNTS: ::dh_runtime::OpCounts = ::dh_runtime::OpCounts {
                 sin_cos: #sin_cos,
                 multiplications: #multiplications,
