@@ -24,7 +24,8 @@ pub(crate) struct Affine {
 }
 
 impl Affine {
-    fn constant(value: f64) -> Self {
+    /// A plain number: no joint variable, no `deg`.
+    fn number(value: f64) -> Self {
         Affine {
             constant: value,
             variable: None,
@@ -340,7 +341,7 @@ impl<'a> Parser<'a> {
     fn atom(&mut self) -> Result<Affine, ExprError> {
         let token = self.advance();
         match token.kind {
-            TokenKind::Number(value) => Ok(Affine::constant(value)),
+            TokenKind::Number(value) => Ok(Affine::number(value)),
             TokenKind::Name => name_value(token),
             TokenKind::Open => {
                 let inner = self.nested(token, Self::sum)?;
@@ -381,7 +382,7 @@ impl<'a> Parser<'a> {
 /// The value of a name: `pi`, or a joint variable `q<i>`.
 fn name_value(token: Token<'_>) -> Result<Affine, ExprError> {
     if token.text == "pi" {
-        return Ok(Affine::constant(PI));
+        return Ok(Affine::number(PI));
     }
     if let Some(digits) = token.text.strip_prefix('q') {
         if !digits.is_empty() && digits.bytes().all(|b| b.is_ascii_digit()) {
