@@ -57,9 +57,12 @@ fn try_derive(input: &syn::DeriveInput) -> Result<TokenStream, syn::Error> {
     let source_const = codegen::source_const(ident, &source);
     let reference = forward.reference;
     let path = loaded.path.to_string_lossy().into_owned();
+    let dump_var = DUMP_DIR;
     codegen::allow_generated_lints(quote! {
-        // Editing the YAML file rebuilds the crate.
+        // Editing the YAML file rebuilds the crate, and so does setting or changing the dump
+        // directory (rustc records the variables `option_env!` reads).
         const _: &str = ::core::include_str!(#path);
+        const _: ::core::option::Option<&str> = ::core::option_env!(#dump_var);
         #executable
         #reference
         #source_const
