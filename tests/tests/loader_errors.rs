@@ -701,3 +701,16 @@ fn missing_file_is_an_error_with_the_path() {
     );
     assert!(rendered.contains("--> no/such/robot.yaml\n"), "{rendered}");
 }
+
+#[test]
+fn unreadable_file_is_an_error_naming_it_as_given() {
+    let directory = env!("CARGO_MANIFEST_DIR");
+    let error = Description::from_file_named(directory, "robots/arm.yaml").unwrap_err();
+    assert_eq!(error.diagnostics[0].line, 0);
+    let rendered = error.to_string();
+    assert!(rendered.contains("--> robots/arm.yaml\n"), "{rendered}");
+    assert!(
+        rendered.contains(&format!("cannot read the robot description `{directory}`")),
+        "{rendered}"
+    );
+}
