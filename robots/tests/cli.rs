@@ -190,18 +190,40 @@ fn ik_lists_every_solution_and_picks_the_nearest() {
 }
 
 #[test]
-fn ik_branches_of_the_four_arm_configurations() {
-    // A pose in front of the arm, gripper level: front and back shoulder, each elbow up (within the
-    // KR210's limits), each wrist flipped and not.
-    let out = run_ok(&["ik", "kr210", "--rpy", "2.0", "0.4", "1.25", "0", "0", "0"]);
-    assert!(out.contains("16 solutions"), "{out}");
-    for branch in [
-        "front    up    flip",
-        "front    up    no-flip",
-        "back     up    flip",
-    ] {
-        assert!(out.contains(branch), "{branch} missing from:\n{out}");
+fn ik_labels_the_four_arm_configurations() {
+    // High over the base with the elbow folded back: all four arm configurations are within limits.
+    let chain = kr210_chain();
+    let source = [0.0, 0.3, -2.2, 0.0, 0.5, 0.0];
+    let mut args: Vec<String> = ["ik", "kr210", "--json", "--pose"]
+        .map(String::from)
+        .to_vec();
+    args.extend(pose_args(&chain.end_pose(&source).unwrap()));
+    let args: Vec<&str> = args.iter().map(String::as_str).collect();
+    let out = json(&run_ok(&args));
+    // The KR210 is stretched (forearm in line with the upper arm) at q3 = -pi/2 - atan(0.054 / 1.5).
+    let stretched = -std::f64::consts::FRAC_PI_2 - (0.054f64 / 1.5).atan();
+    let mut seen = std::collections::BTreeSet::new();
+    for s in out["solutions"].as_array().unwrap() {
+        let q = joints_of(&s["joints"]);
+        let branch = &s["branch"];
+        let front = branch["shoulder"] == "front";
+        // Paul's PUMA indicators: the elbow is up when q3 is on the zero pose's side of stretched
+        // with the shoulder in front, or on the other side with the shoulder behind.
+        let expect_up = (q[2] > stretched) == front;
+        assert_eq!(branch["elbow"] == "up", expect_up, "{q:?}: {branch}");
+        assert_eq!(front, q[0].cos() > 0.0, "{q:?}: {branch}");
+        seen.insert(format!("{} {}", branch["shoulder"], branch["elbow"]));
     }
+    let seen: Vec<String> = seen.into_iter().collect();
+    assert_eq!(
+        seen,
+        [
+            "\"back\" \"down\"",
+            "\"back\" \"up\"",
+            "\"front\" \"down\"",
+            "\"front\" \"up\""
+        ]
+    );
 }
 
 #[test]

@@ -1,0 +1,126 @@
+//! [`Builtin`]: a generated `N`-joint robot adapted to [`Robot`].
+
+use dh_runtime::nalgebra::{Isometry3, Point3};
+use dh_runtime::{check, Chain, Description, InverseKinematics};
+
+use super::checks::WRIST_SINGULARITY;
+use super::geometry::wrist_centre_in_tool;
+use super::{ForwardCheck, InverseCheck, Robot, RobotError};
+
+/// Checks that `q` has `dof` finite values.
+fn check_joints(q: &[f64], dof: usize) -> Result<(), RobotError> {
+    if q.len() != dof {
+        return Err(RobotError::WrongJointCount {
+            expected: dof,
+            found: q.len(),
+        });
+    }
+    match q.iter().position(|v| !v.is_finite()) {
+        Some(i) => Err(RobotError::NonFiniteJoint { joint: i + 1 }),
+        None => Ok(()),
+    }
+}
+
+fn to_array<const N: usize>(q: &[f64]) -> Result<[f64; N], RobotError> {
+    check_joints(q, N)?;
+    let mut array = [0.0; N];
+    array.copy_from_slice(q);
+    Ok(array)
+}
+
+/// The texts a generated robot carries.
+#[derive(Debug, Clone, Copy)]
+pub(super) struct Texts {
+    pub(super) symbolic_text: &'static str,
+    pub(super) symbolic_latex: &'static str,
+    pub(super) generated_source: &'static str,
+}
+
+/// A generated `wrist_centre(pose)`.
+type WristCentreFn = fn(&Isometry3<f64>) -> Point3<f64>;
+
+/// An `N`-joint robot with inverse kinematics, adapted to [`Robot`].
+pub(super) struct Builtin<const N: usize> {
+    pub(super) name: &'static str,
+    pub(super) chain: Chain,
+    pub(super) kinematics: Box<dyn InverseKinematics<N> + Send + Sync>,
+    pub(super) frames: fn(&[f64; N]) -> Vec<Isometry3<f64>>,
+    pub(super) wrist_centre: Option<WristCentreFn>,
+    pub(super) texts: Texts,
+}
+
+impl<const N: usize> Robot for Builtin<N> {
+    fn name(&self) -> &'static str {
+        self.name
+    }
+
+    fn description(&self) -> &Description {
+        self.chain.description()
+    }
+
+    fn chain(&self) -> &Chain {
+        &self.chain
+    }
+
+    fn forward(&self, q: &[f64]) -> Result<Isometry3<f64>, RobotError> {
+        Ok(self.kinematics.forward(&to_array::<N>(q)?))
+    }
+
+    fn frames(&self, q: &[f64]) -> Result<Vec<Isometry3<f64>>, RobotError> {
+        Ok((self.frames)(&to_array::<N>(q)?))
+    }
+
+    fn inverse(&self, pose: &Isometry3<f64>) -> Result<Vec<Vec<f64>>, RobotError> {
+        let solutions = self.kinematics.inverse(pose)?;
+        Ok(solutions.iter().map(|q| q.to_vec()).collect())
+    }
+
+    fn inverse_nearest(
+        &self,
+        pose: &Isometry3<f64>,
+        current: &[f64],
+        out: &mut [f64],
+    ) -> Result<(), RobotError> {
+        let current = to_array::<N>(current)?;
+        if out.len() != N {
+            return Err(RobotError::WrongJointCount {
+                expected: N,
+                found: out.len(),
+            });
+        }
+        out.copy_from_slice(&self.kinematics.inverse_nearest(pose, &current)?);
+        Ok(())
+    }
+
+    fn wrist_centre(&self, pose: &Isometry3<f64>) -> Option<Point3<f64>> {
+        match self.wrist_centre {
+            Some(generated) => Some(generated(pose)),
+            None => Some(pose * wrist_centre_in_tool(self)?),
+        }
+    }
+
+    fn symbolic_text(&self) -> &'static str {
+        self.texts.symbolic_text
+    }
+
+    fn symbolic_latex(&self) -> &'static str {
+        self.texts.symbolic_latex
+    }
+
+    fn generated_source(&self) -> &'static str {
+        self.texts.generated_source
+    }
+
+    fn check_forward(&self, samples: usize, seed: u64) -> Result<ForwardCheck, RobotError> {
+        check::forward::<N, _>(self.kinematics.as_ref(), &self.chain, samples, seed)
+            .map(ForwardCheck::from)
+            .map_err(RobotError::from)
+    }
+
+    fn check_inverse(&self, samples: usize, seed: u64) -> Result<InverseCheck, RobotError> {
+        let keep = |q: &[f64; N]| N != 6 || q[4].sin().abs() >= WRIST_SINGULARITY;
+        check::inverse::<N, _>(self.kinematics.as_ref(), &self.chain, samples, seed, keep)
+            .map(InverseCheck::from)
+            .map_err(RobotError::from)
+    }
+}
