@@ -185,13 +185,20 @@ pub fn analyse(description: &Description) -> Result<SphericalWristArm, NotClosed
     }
     let off = distance_to_line(&wrist_centre_zero, &a6);
     if off > STRUCTURE_TOLERANCE {
-        let (normal56, _) = common_normal(&a5, &a6);
-        return Err(refuse(format!(
-            "joint axes 4, 5, 6 do not meet: axis 6 passes {} from the point where axes 4 and 5 \
-             meet (the common normal of 5 and 6 is {})",
-            metres(off),
-            metres(normal56)
-        )));
+        let found = match common_normal(&a5, &a6) {
+            (length, Some(meet56)) if length <= STRUCTURE_TOLERANCE => format!(
+                "joint axes 4, 5, 6 do not meet in one point: axes 4 and 5 meet, and so do axes 5 \
+                 and 6, but {} apart along axis 5",
+                metres((meet56 - wrist_centre_zero).norm())
+            ),
+            (length, _) => format!(
+                "joint axes 4, 5, 6 do not meet: the common normal of 5 and 6 is {}, and axis 6 \
+                 passes {} from the point where axes 4 and 5 meet",
+                metres(length),
+                metres(off)
+            ),
+        };
+        return Err(refuse(found));
     }
     let wrist_centre_zero = snap(wrist_centre_zero);
 
