@@ -152,6 +152,19 @@ fn fk_rejects_bad_input_with_a_message() {
     assert!(e.contains("kr210"), "{e}");
     let e = run_err(&["fk", "kr210", "0", "0", "0", "0", "0", "x"]);
     assert!(e.contains("invalid value 'x'"), "{e}");
+    let output = dh()
+        .args(["fk", "kr210", "0", "2", "0", "0", "0", "0"])
+        .output()
+        .unwrap();
+    assert!(
+        output.status.success(),
+        "a joint outside its limits still has a pose"
+    );
+    let note = String::from_utf8_lossy(&output.stderr);
+    assert!(
+        note.contains("joint 2 (`joint_2`) = 2 is outside its limits"),
+        "{note}"
+    );
     let e = run_err(&["fk", "kr210", "0", "0", "0", "0", "0", "NaN"]);
     assert!(e.contains("joint 6 is not a finite number"), "{e}");
 }
@@ -480,11 +493,22 @@ fn demo_writes_csv_and_svg_and_reports() {
     assert_well_formed_svg(&dir.join("joints.svg"));
     assert_well_formed_svg(&dir.join("arm.svg"));
 
-    // The demo's trajectory is a valid input of `dh solve`.
-    let solved = run_ok(&[
-        "solve",
-        "kr210",
-        dir.join("trajectory.csv").to_str().unwrap(),
-    ]);
-    assert_eq!(solved.lines().count(), rows.len() + 1);
+    // The demo's trajectory is a valid input of `dh solve`; its progress bar (over 1000 poses) stays
+    // hidden when standard error is not a terminal.
+    let output = dh()
+        .args(["solve", "kr210"])
+        .arg(dir.join("trajectory.csv"))
+        .output()
+        .unwrap();
+    assert!(output.status.success());
+    assert_eq!(
+        String::from_utf8_lossy(&output.stdout).lines().count(),
+        rows.len() + 1
+    );
+    let stderr = String::from_utf8_lossy(&output.stderr);
+    assert_eq!(stderr.lines().count(), 1, "only the summary: {stderr}");
+    assert!(
+        stderr.contains(&format!("{0} of {0} poses solved", rows.len())),
+        "{stderr}"
+    );
 }

@@ -13,6 +13,17 @@ pub fn run(robot: &str, q: &[f64], unit: AngleUnit, json: bool) -> Result<ExitCo
     let robot = registry::find(robot)?;
     let q = output::joints_from_unit(robot.as_ref(), q, unit);
     let pose = robot.forward(&q)?;
+    for (i, (joint, &v)) in robot.description().joints.iter().zip(&q).enumerate() {
+        if let Some(l) = joint.limits.filter(|l| !l.contains(v, 0.0)) {
+            eprintln!(
+                "note: joint {} (`{}`) = {v} is outside its limits [{}, {}]",
+                i + 1,
+                joint.name,
+                l.lower,
+                l.upper
+            );
+        }
+    }
     if json {
         output::print_json(&json!({
             "robot": robot.name(),
