@@ -181,8 +181,29 @@ impl SphericalWristArm {
     where
         F: Fn(&[f64; 6]) -> (Matrix3<f64>, Vector3<f64>),
     {
+        // Built in place inside the result, so the 3 KB set is never copied on return.
+        let mut result = Ok(Solutions::new());
+        if let Ok(solutions) = &mut result {
+            if let Err(error) = self.solve_into(pose, seed, forward, solutions) {
+                result = Err(error);
+            }
+        }
+        result
+    }
+
+    /// [`solve`](Self::solve) into `solutions` (which must be empty).
+    #[inline(always)]
+    pub fn solve_into<F>(
+        &self,
+        pose: &Isometry3<f64>,
+        seed: &[f64; 6],
+        forward: F,
+        solutions: &mut Solutions<6>,
+    ) -> Result<(), IkError>
+    where
+        F: Fn(&[f64; 6]) -> (Matrix3<f64>, Vector3<f64>),
+    {
         crate::pose::validate(pose)?;
-        let mut solutions = Solutions::new();
         let mut failures = Failures::default();
         let target = Target {
             rotation: pose.rotation.to_rotation_matrix().into_inner(),
@@ -201,7 +222,7 @@ impl SphericalWristArm {
             let count = self.wrist_branches(arm, seed[3], &mut wrists);
             for wrist in &wrists[..count] {
                 let q = [arm.q[0], arm.q[1], arm.q[2], wrist[0], wrist[1], wrist[2]];
-                self.push_within_limits(&target, &q, &forward, &mut solutions, &mut failures);
+                self.push_within_limits(&target, &q, &forward, solutions, &mut failures);
             }
         }
         if solutions.is_empty() {
@@ -218,7 +239,7 @@ impl SphericalWristArm {
             }
             return Err(self.explain(&failures));
         }
-        Ok(solutions)
+        Ok(())
     }
 
     /// The solution nearest to `current` by weighted squared joint distance (every 2π-equivalent
@@ -244,7 +265,8 @@ impl SphericalWristArm {
                 reason: "the weights must be finite and non-negative".into(),
             });
         }
-        let solutions = self.solve(pose, current, forward)?;
+        let mut solutions = Solutions::new();
+        self.solve_into(pose, current, forward, &mut solutions)?;
         solutions
             .nearest(current, weights)
             .ok_or_else(|| self.explain(&Failures::default()))
