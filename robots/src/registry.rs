@@ -235,3 +235,66 @@ pub fn find(name: &str) -> Result<Box<dyn Robot>, RobotError> {
 pub fn builtin() -> Vec<Box<dyn Robot>> {
     NAMES.iter().filter_map(|name| find(name).ok()).collect()
 }
+
+#[cfg(test)]
+mod tests {
+    use dh_runtime::rng::SplitMix64;
+
+    use super::*;
+
+    #[test]
+    fn every_name_finds_its_robot() {
+        for name in NAMES {
+            let robot = find(name).unwrap();
+            assert_eq!(robot.name(), name);
+            assert_eq!(
+                robot.frames(&vec![0.0; robot.dof()]).unwrap().len(),
+                robot.dof() + 2
+            );
+        }
+        assert_eq!(builtin().len(), NAMES.len());
+        assert!(find("KR210").is_ok());
+        assert!(matches!(find("r2d2"), Err(RobotError::UnknownRobot { .. })));
+    }
+
+    #[test]
+    fn generated_wrist_centre_is_where_the_frames_put_axes_4_5_6() {
+        let mut rng = SplitMix64::new(7);
+        for name in ["kr210", "puma560", "irb2400", "m20ia"] {
+            let robot = find(name).unwrap();
+            for _ in 0..200 {
+                let q: Vec<f64> = robot
+                    .limits()
+                    .iter()
+                    .map(|l| l.map_or(0.0, |l| rng.uniform(l.lower, l.upper)))
+                    .collect();
+                let from_frames = robot.wrist_centre_at(&q).unwrap().unwrap();
+                let from_pose = robot.wrist_centre(&robot.forward(&q).unwrap()).unwrap();
+                assert!((from_frames - from_pose).norm() < 1e-12, "{name} at {q:?}");
+            }
+        }
+    }
+
+    #[test]
+    fn wrong_joint_vectors_are_errors() {
+        let kr210 = find("kr210").unwrap();
+        assert_eq!(
+            kr210.forward(&[0.0; 5]),
+            Err(RobotError::WrongJointCount {
+                expected: 6,
+                found: 5
+            })
+        );
+        assert_eq!(
+            kr210.frames(&[0.0, 0.0, f64::INFINITY, 0.0, 0.0, 0.0]),
+            Err(RobotError::NonFiniteJoint { joint: 3 })
+        );
+        let pose = kr210.forward(&[0.0; 6]).unwrap();
+        let mut out = [0.0; 6];
+        assert!(kr210.inverse_nearest(&pose, &[0.0; 7], &mut out).is_err());
+        assert!(kr210
+            .inverse_nearest(&pose, &[0.0; 6], &mut out[..5])
+            .is_err());
+        assert!(find("iiwa14").unwrap().branch(&[0.0; 7]).unwrap().is_none());
+    }
+}
