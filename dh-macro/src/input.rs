@@ -10,7 +10,7 @@ use std::io;
 use std::panic::{self, AssertUnwindSafe};
 use std::path::{Path, PathBuf};
 
-use dh_runtime::Description;
+use dh_runtime::{Description, LoadError};
 
 use crate::attr::DhAttr;
 
@@ -42,7 +42,15 @@ pub fn load(attr: &DhAttr) -> Result<Loaded, syn::Error> {
     let path = manifest_dir.join(relative);
     let source =
         std::fs::read_to_string(&path).map_err(|e| error(read_error(&written, &path, &e)))?;
-    let description = parse_description(&source, &written).map_err(error)?;
+    let description = parse_description(&source, &written).map_err(|messages| {
+        // One compile error per problem, each shown like rustc's own, all on the literal.
+        let mut errors = messages.into_iter().map(&error);
+        let mut combined = errors
+            .next()
+            .unwrap_or_else(|| error(format!("`{written}` is not a valid robot description")));
+        errors.for_each(|next| combined.combine(next));
+        combined
+    })?;
     Ok(Loaded { description, path })
 }
 
@@ -103,7 +111,10 @@ fn read_error(written: &str, resolved: &Path, error: &io::Error) -> String {
 }
 
 /// Parses and validates the YAML text; `written` names it in the loader's rendered errors.
-fn parse_description(source: &str, written: &str) -> Result<Description, String> {
+///
+/// Each error message is one diagnostic as the loader renders it (`--> file:line:column`, the
+/// source line, a caret, notes), without its leading `error: `, which rustc adds itself.
+fn parse_description(source: &str, written: &str) -> Result<Description, Vec<String>> {
     // The loader is written never to panic; should it ever, the user still gets a compile error
     // on the literal instead of "proc-macro derive panicked".
     let outcome = panic::catch_unwind(AssertUnwindSafe(|| {
@@ -111,19 +122,39 @@ fn parse_description(source: &str, written: &str) -> Result<Description, String>
     }));
     match outcome {
         Ok(Ok(description)) => Ok(description),
-        Ok(Err(load_error)) => Err(load_error.to_string().trim_end().to_owned()),
+        Ok(Err(load_error)) => Err(render_each(&load_error)),
         Err(payload) => {
             let reason = payload
                 .downcast_ref::<&str>()
                 .map(|s| (*s).to_owned())
                 .or_else(|| payload.downcast_ref::<String>().cloned())
                 .unwrap_or_else(|| "unknown cause".to_owned());
-            Err(format!(
+            Err(vec![format!(
                 "internal error in the dh-runtime loader while reading `{written}`: {reason}; \
                  please report this with the YAML file"
-            ))
+            )])
         }
     }
+}
+
+/// Every diagnostic of `load_error` rendered on its own.
+fn render_each(load_error: &LoadError) -> Vec<String> {
+    load_error
+        .diagnostics
+        .iter()
+        .map(|diagnostic| {
+            let single = LoadError {
+                origin: load_error.origin.clone(),
+                diagnostics: vec![diagnostic.clone()],
+            };
+            let rendered = single.to_string();
+            let rendered = rendered.trim_end();
+            rendered
+                .strip_prefix("error: ")
+                .unwrap_or(rendered)
+                .to_owned()
+        })
+        .collect()
 }
 
 #[cfg(test)]
@@ -161,6 +192,27 @@ mod tests {
         assert!(
             message.contains("no file at `/crate/arm.yaml`"),
             "{message}"
+        );
+    }
+
+    #[test]
+    fn each_problem_is_its_own_message_naming_the_file_as_written() {
+        let source = "name: x\njoints:\n  - { alpah: 0, a: 0, d: 0, theta: q1 }\n  - { alpha: 0, a: 0, d: 0, theta: q3 }\n";
+        let messages = parse_description(source, "ui/arm.yaml").unwrap_err();
+        assert_eq!(messages.len(), 2, "{messages:#?}");
+        assert!(
+            messages[0].contains("--> ui/arm.yaml:3:"),
+            "{}",
+            messages[0]
+        );
+        assert!(
+            messages[1].contains("--> ui/arm.yaml:4:"),
+            "{}",
+            messages[1]
+        );
+        assert!(
+            messages.iter().all(|m| !m.starts_with("error: ")),
+            "{messages:#?}"
         );
     }
 }
