@@ -82,10 +82,14 @@ fn print_text(robot: &dyn Robot, forward: Option<&ForwardCheck>, inverse: Option
         Some(i) => {
             let checked = i.checked();
             let found = checked - i.misses;
+            let skipped = if robot.dof() == 6 {
+                format!(" ({} skipped near the wrist singularity)", i.skipped)
+            } else {
+                String::new()
+            };
             outln!(
-                "inverse: {checked} round trips ({} skipped near the wrist singularity): source found \
-                 in {found} ({:.3}%), nearest returned it in {} ({:.3}%)",
-                i.skipped,
+                "inverse: {checked} round trips{skipped}: source found in {found} ({:.3}%), \
+                 nearest returned it in {} ({:.3}%)",
                 percent(found, checked),
                 checked - i.nearest_misses,
                 percent(checked - i.nearest_misses, checked)
