@@ -382,6 +382,47 @@ fn solve_without_header_writes_to_stdout() {
 }
 
 #[test]
+fn solve_starts_from_the_given_joints() {
+    // A pose with elbow-up and elbow-down solutions: from zero the elbow-up one is nearer.
+    let chain = kr210_chain();
+    let folded = [0.0, 0.3, -2.2, 0.0, 0.5, 0.0];
+    let dir = temp_dir("solve-start");
+    let poses = dir.join("poses.csv");
+    std::fs::write(
+        &poses,
+        pose_args(&chain.end_pose(&folded).unwrap()).join(",") + "\n",
+    )
+    .unwrap();
+    let first_row = |extra: &[&str]| -> Vec<f64> {
+        let mut args = vec!["solve", "kr210", poses.to_str().unwrap()];
+        args.extend(extra);
+        let out = run_ok(&args);
+        let row = out.lines().nth(1).unwrap().to_string();
+        row.split(',')
+            .skip(1)
+            .take(6)
+            .map(|v| v.parse().unwrap())
+            .collect()
+    };
+    let from_zero = first_row(&[]);
+    assert!(from_zero[2] > -1.6, "elbow up from zero: {from_zero:?}");
+    let from_folded = first_row(&["--start", "0", "0.3", "-2.2", "0", "0.5", "0"]);
+    assert!(
+        max_difference(&from_folded, &folded) < 1e-9,
+        "{from_folded:?}"
+    );
+    let e = run_err(&[
+        "solve",
+        "kr210",
+        poses.to_str().unwrap(),
+        "--start",
+        "0",
+        "1",
+    ]);
+    assert!(e.contains("expected 6 joint values, found 2"), "{e}");
+}
+
+#[test]
 fn show_prints_the_table_and_the_transforms() {
     let text = run_ok(&["show", "kr210"]);
     assert!(text.contains("modified (Craig)"));

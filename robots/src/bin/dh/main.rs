@@ -97,6 +97,10 @@ enum Command {
         /// Write the joints here (CSV) instead of to standard output.
         #[arg(long, value_name = "JOINTS.csv")]
         out: Option<PathBuf>,
+        /// The joints the arm starts from (radians and metres; default all zero): the first pose is
+        /// solved nearest to them.
+        #[arg(long, num_args = 1.., allow_negative_numbers = true, value_name = "Q")]
+        start: Option<Vec<f64>>,
     },
     /// The DH table and the simplified transforms, or the generated Rust.
     Show {
@@ -158,7 +162,12 @@ fn run(command: Command) -> Result<ExitCode, CliError> {
             };
             ik::run(&robot, &request, nearest.as_deref(), angle_unit(deg), json)
         }
-        Command::Solve { robot, poses, out } => solve::run(&robot, &poses, out.as_deref()),
+        Command::Solve {
+            robot,
+            poses,
+            out,
+            start,
+        } => solve::run(&robot, &poses, out.as_deref(), start.as_deref()),
         Command::Show { robot, format } => show::run(&robot, format),
         Command::Check {
             robot,

@@ -17,12 +17,24 @@ use crate::poses;
 /// Files with at least this many poses get a progress bar (on a terminal).
 const PROGRESS_THRESHOLD: usize = 1_000;
 
-/// Solves every pose of `poses`; writes one CSV row per pose line to `out` (or standard output).
+/// Solves every pose of `poses`, the first nearest to `start` (default all zero), each next one
+/// nearest to the last solution; writes one CSV row per pose line to `out` (or standard output).
 ///
 /// Malformed and unsolvable lines are reported on standard error with their line number, and the
 /// run goes on; the exit code is non-zero if any line failed.
-pub fn run(robot: &str, poses: &Path, out: Option<&Path>) -> Result<ExitCode, CliError> {
+pub fn run(
+    robot: &str,
+    poses: &Path,
+    out: Option<&Path>,
+    start: Option<&[f64]>,
+) -> Result<ExitCode, CliError> {
     let robot = registry::find(robot)?;
+    let mut current = vec![0.0; robot.dof()];
+    if let Some(start) = start {
+        // The registry checks the length and finiteness; forward kinematics is the cheapest call.
+        robot.forward(start)?;
+        current.copy_from_slice(start);
+    }
     let text = std::fs::read_to_string(poses).map_err(|e| CliError::io(poses, e))?;
     let lines = poses::parse(&text);
 
@@ -44,7 +56,6 @@ pub fn run(robot: &str, poses: &Path, out: Option<&Path>) -> Result<ExitCode, Cl
     }
     csv.push_str(",error\n");
 
-    let mut current = vec![0.0; robot.dof()];
     let mut solution = vec![0.0; robot.dof()];
     let (mut solved, mut failed) = (0usize, 0usize);
     let (mut worst_position, mut worst_orientation) = (0.0f64, 0.0f64);
