@@ -218,7 +218,7 @@ fn closest_key(found: &str) -> Option<&'static str> {
 }
 
 /// Levenshtein distance over chars, with adjacent transpositions counting one (optimal string alignment).
-fn edit_distance(a: &str, b: &str) -> usize {
+pub(crate) fn edit_distance(a: &str, b: &str) -> usize {
     let a: Vec<char> = a.chars().collect();
     let b: Vec<char> = b.chars().collect();
     // rows[i][j]: distance between a[..i] and b[..j]; only three rows are live.

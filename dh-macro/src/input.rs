@@ -12,7 +12,7 @@ use std::path::{Path, PathBuf};
 
 use dh_runtime::{Description, LoadError};
 
-use crate::attr::DhAttr;
+use crate::attr::{edit_distance, DhAttr};
 
 /// Environment variable that, when set, replaces `CARGO_MANIFEST_DIR` as the directory `file` is
 /// relative to, in the crates cargo was asked to build (those with `CARGO_PRIMARY_PACKAGE` set).
@@ -99,15 +99,36 @@ fn manifest_dir() -> Result<PathBuf, String> {
 fn read_error(written: &str, resolved: &Path, error: &io::Error) -> String {
     let resolved = resolved.display();
     match error.kind() {
-        io::ErrorKind::NotFound => format!(
-            "cannot find the robot description `{written}`: there is no file at `{resolved}` \
-             (the path is relative to the crate's Cargo.toml)"
-        ),
+        io::ErrorKind::NotFound => {
+            let hint = match similar_file(written) {
+                Some(similar) => format!("; did you mean `{similar}`?"),
+                None => String::new(),
+            };
+            format!(
+                "cannot find the robot description `{written}`: there is no file at `{resolved}` \
+                 (the path is relative to the crate's Cargo.toml){hint}"
+            )
+        }
         io::ErrorKind::InvalidData => {
             format!("cannot read `{written}` (at `{resolved}`): the file is not UTF-8 text")
         }
         _ => format!("cannot read `{written}` (at `{resolved}`): {error}"),
     }
+}
+
+/// A file beside the missing one whose name is a likely typo of it, as the user would write it.
+fn similar_file(written: &str) -> Option<String> {
+    let written_path = Path::new(written);
+    let wanted = written_path.file_name()?.to_str()?;
+    let parent = written_path.parent().unwrap_or(Path::new(""));
+    let directory = manifest_dir().ok()?.join(parent);
+    let entries = std::fs::read_dir(directory).ok()?;
+    let (_, closest) = entries
+        .filter_map(|entry| entry.ok()?.file_name().into_string().ok())
+        .map(|name| (edit_distance(wanted, &name), name))
+        .filter(|(distance, _)| *distance <= 2)
+        .min()?;
+    Some(parent.join(closest).to_string_lossy().into_owned())
 }
 
 /// Parses and validates the YAML text; `written` names it in the loader's rendered errors.
