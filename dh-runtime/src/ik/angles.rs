@@ -22,11 +22,12 @@ pub fn wrap(angle: f64) -> f64 {
     if angle > -PI && angle <= PI {
         return angle;
     }
-    let wrapped = angle - TAU * ((angle + PI) / TAU).floor();
+    // rem_euclid stays within [0, 2π) even for huge angles (whose digits are noise anyway).
+    let wrapped = (angle + PI).rem_euclid(TAU) - PI;
     if wrapped <= -PI {
         wrapped + TAU
     } else {
-        wrapped
+        wrapped.min(PI)
     }
 }
 
@@ -150,6 +151,16 @@ mod tests {
             &mut out,
         );
         assert_eq!(&out[..n], &[3.0 - TAU]);
+    }
+
+    #[test]
+    fn huge_angles_stay_bounded() {
+        for angle in [1e300, -1e300, 1e17, f64::MAX] {
+            let w = wrap(angle);
+            assert!(w > -PI && w <= PI, "{angle} -> {w}");
+            let (first, count) = equivalent_range(angle, Some((-1.0, 1.0)));
+            assert!(count <= 1 && first.is_finite());
+        }
     }
 
     #[test]

@@ -4,8 +4,8 @@
 //! The arm is described geometrically — joint axes as lines at q = 0 and the zero pose `M` — so
 //! that forward kinematics is the product of exponentials `e^{ξ1 q1} ⋯ e^{ξ6 q6} · M` whatever the
 //! DH convention, the joint offsets and the signs of the table. [`structure`](super::structure)
-//! derives a [`SphericalWristArm`] from a description; `dh-macro` emits it as a `const` of literals,
-//! so the compiler folds every geometric constant into the solver.
+//! derives a [`SphericalWristArm`] from a description; `dh-macro` emits it as a `const` of f64
+//! literals and calls the (fully inlined) solver with it. Nothing allocates.
 //!
 //! Solution order (stable): shoulder branch (first, second), then elbow branch, then wrist branch
 //! (unflipped, flipped); within one branch the 2π-equivalents inside the limits in ascending
@@ -29,6 +29,10 @@ pub const SHOULDER_SINGULAR_DISTANCE: f64 = 1e-12;
 /// Below this `|sin|` of the angle between axis 4 and the rotated axis 6 the wrist is singular:
 /// joint 4 keeps its seed value and joint 6 takes the rest.
 pub const WRIST_SINGULAR_SINE: f64 = 1e-13;
+
+/// Wrist centres farther than this (metres) from axis 1's point are rejected as unreachable
+/// before any arithmetic that could overflow.
+const FAR_AWAY: f64 = 1e12;
 
 /// The geometry of one arm of the class, all in the base frame at q = 0 (see the module docs).
 ///
@@ -290,6 +294,12 @@ impl SphericalWristArm {
 
         // Joint 1: turn the wrist centre back about axis 1 into the plane ω2·(x − p1) = h.
         let u = wrist - p1;
+        if !(u.norm_squared() <= FAR_AWAY * FAR_AWAY) {
+            // Beyond any arm (and safe from overflow in the squares below).
+            return Err(IkError::Unreachable {
+                distance: u.norm() - self.elbow_reach.1,
+            });
+        }
         let along1 = w1.dot(&u);
         let a = w2.dot(&u) - self.shoulder_dot * along1;
         let b = u.dot(&v(&self.shoulder_cross));
@@ -308,7 +318,7 @@ impl SphericalWristArm {
                 }
                 Harmonic::Degenerate if d.abs() <= SHOULDER_SINGULAR_DISTANCE => {
                     // Wrist centre on axis 1: any q1 works; keep the seed and its half-turn.
-                    let (s, c) = seed[0].sin_cos();
+                    let (s, c) = wrap(seed[0]).sin_cos();
                     shoulders = [(c, s), (-c, -s)];
                     shoulder_singular = true;
                     2
@@ -324,9 +334,9 @@ impl SphericalWristArm {
         let mut first_q1 = 0.0;
         for (shoulder, &(c1, s1)) in shoulders[..shoulder_count].iter().enumerate() {
             let q1 = if shoulder_singular {
-                // Keep the seed's exact value rather than atan2 of its sine and cosine.
+                // Keep the seed's value (wrapped) rather than atan2 of its sine and cosine.
                 if shoulder == 0 {
-                    seed[0]
+                    wrap(seed[0])
                 } else {
                     half_turn(wrap(seed[0]))
                 }
@@ -388,8 +398,9 @@ impl SphericalWristArm {
                     (rs.atan2(rc), rc / norm, rs / norm)
                 } else {
                     // Wrist centre on axis 2: q2 does not move it; keep the seed.
-                    let (s, c) = seed[1].sin_cos();
-                    (seed[1], c, s)
+                    let kept = wrap(seed[1]);
+                    let (s, c) = kept.sin_cos();
+                    (kept, c, s)
                 };
                 // Axes 2 and 3 are parallel: undo both with one rotation by q2 ± q3.
                 let cos_sum = c2 * c3 - self.parallel_sign * s2 * s3;
@@ -446,8 +457,10 @@ impl SphericalWristArm {
             let c5 = v(&self.wrist_axis6_perpendicular).dot(&z) / norm5;
             let s5 = z.dot(&v(&self.wrist_cross_56)) / norm5;
             let (q4, c4, s4) = if singular {
-                let (s, c) = seed4.sin_cos();
-                (seed4, c, s)
+                // Wrapped first, so that the angle and its sine and cosine agree for any seed.
+                let kept = wrap(seed4);
+                let (s, c) = kept.sin_cos();
+                (kept, c, s)
             } else {
                 let (rc, rs) = planar_rotation(&w4, &z, &target);
                 let norm = (rc * rc + rs * rs).sqrt();

@@ -167,3 +167,20 @@ fn refusal_names_the_distance_in_plain_metres() {
         "{error}"
     );
 }
+
+#[test]
+fn huge_poses_and_seeds_give_typed_errors_not_nan() {
+    let description = kr210();
+    let arm = analyse(&description).unwrap();
+    let chain = Chain::new(&description);
+    let forward = |q: &[f64; 6]| super::isometry_parts(&chain.end_pose(q).unwrap());
+    let far = Isometry3::translation(1e200, -1e200, 1e200);
+    match arm.solve(&far, &[0.0; 6], forward) {
+        Err(IkError::Unreachable { distance }) => assert!(distance > 1e199, "{distance}"),
+        other => panic!("expected Unreachable, got {other:?}"),
+    }
+    let pose = chain.end_pose(&[0.3, 0.2, -0.4, 1.0, 0.0, 0.5]).unwrap();
+    let seed = [1e300, -1e300, 1e300, 1e300, 1e300, 1e300];
+    let q = arm.solve_nearest(&pose, &seed, &[1.0; 6], forward).unwrap();
+    assert!(q.iter().all(|x| x.is_finite()), "{q:?}");
+}
