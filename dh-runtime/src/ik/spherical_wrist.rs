@@ -294,7 +294,7 @@ impl SphericalWristArm {
 
         // Joint 1: turn the wrist centre back about axis 1 into the plane ω2·(x − p1) = h.
         let u = wrist - p1;
-        if !(u.norm_squared() <= FAR_AWAY * FAR_AWAY) {
+        if u.norm_squared() > FAR_AWAY * FAR_AWAY {
             // Beyond any arm (and safe from overflow in the squares below).
             return Err(IkError::Unreachable {
                 distance: u.norm() - self.elbow_reach.1,
