@@ -244,3 +244,50 @@ fn narrowed_limits_report_outside_limits() {
         other => panic!("expected OutsideLimits, got {other:?}"),
     }
 }
+
+/// Random poses near and far, with rotations normalised or off by rounding: every answer is a
+/// finite, pose-reproducing solution set or a typed error.
+#[test]
+fn random_poses_never_give_nan() {
+    let mut rng = dh_runtime::rng::SplitMix64::new(99);
+    let (mut solved, mut refused) = (0, 0);
+    for i in 0..50_000 {
+        let scale = [0.5, 3.0, 1e3, 1e9][i % 4];
+        let t = Translation3::new(
+            rng.uniform(-scale, scale),
+            rng.uniform(-scale, scale),
+            rng.uniform(-scale, scale),
+        );
+        let q = Quaternion::new(
+            rng.uniform(-1.0, 1.0),
+            rng.uniform(-1.0, 1.0),
+            rng.uniform(-1.0, 1.0),
+            rng.uniform(-1.0, 1.0),
+        );
+        if q.norm() < 1e-3 {
+            continue;
+        }
+        let rotation =
+            UnitQuaternion::new_unchecked(q / q.norm() * (1.0 + rng.uniform(-1e-12, 1e-12)));
+        let pose = Isometry3::from_parts(t, rotation);
+        match Kr210.inverse(&pose) {
+            Ok(solutions) => {
+                assert_reproduces(&solutions, &pose, 1e-9);
+                solved += 1;
+            }
+            Err(IkError::Unreachable { distance }) => {
+                assert!(distance.is_finite() && distance >= 0.0, "{distance}");
+                refused += 1;
+            }
+            Err(IkError::OutsideLimits { value, .. }) => {
+                assert!(value.is_finite());
+                refused += 1;
+            }
+            Err(other) => panic!("unexpected {other:?} for {pose:?}"),
+        }
+    }
+    assert!(
+        solved > 100 && refused > 100,
+        "{solved} solved, {refused} refused"
+    );
+}
