@@ -1,7 +1,7 @@
 //! Structure analysis: from a description to the joint axes as lines at q = 0, the classification
 //! of the arm, and the [`SphericalWristArm`] geometry of the closed-form solver.
 //!
-//! The analysis uses only the numeric [`Chain`](crate::Chain)'s frames at q = 0, so it does not
+//! The analysis uses only the numeric [`Chain`]'s frames at q = 0, so it does not
 //! depend on the DH convention, on joint offsets or on the signs the table's author chose.
 
 use std::borrow::Cow;
