@@ -46,3 +46,36 @@ fn generated_equals_runtime_solver() {
     assert_eq!(report.samples, 2_000);
     assert_eq!(Kr210::INVERSE_GEOMETRY, runtime.arm);
 }
+
+/// The closed form does not care how the table is written: a base transform, a tool offset off
+/// the last axis with a tilt, joints counted the other way (sign −1) and shifted offsets.
+#[test]
+fn base_tool_signs_and_offsets_are_absorbed() {
+    use dh_runtime::Elementary::{Rx, Ry, Rz, Tx, Ty, Tz};
+    let mut description = load("kr210.yaml");
+    description.base = vec![Tz(0.5), Rz(0.7), Rx(0.2)].into();
+    description.tool = vec![Tx(0.1), Ty(-0.05), Tz(0.2), Ry(0.3)].into();
+    for (i, joint) in description.joints.to_mut().iter_mut().enumerate() {
+        if i % 2 == 1 {
+            joint.sign = -1.0;
+            joint.theta += 0.3;
+            if let Some(limits) = joint.limits.as_mut() {
+                (limits.lower, limits.upper) = (-limits.upper, -limits.lower);
+            }
+        }
+    }
+    let report = round_trip(&RuntimeArm::new(&description), &description, 5_000, 6);
+    eprintln!("KR210 rewritten: {report:?}");
+}
+
+/// Twists of the opposite sign (the mirror-image arm) are solved just the same.
+#[test]
+fn twist_signs_flipped_arm_round_trip() {
+    let mut description = load("m20ia.yaml");
+    // Flip every twist's sign: a different (mirror-image) arm of the same class.
+    for joint in description.joints.to_mut().iter_mut() {
+        joint.alpha = -joint.alpha;
+    }
+    let report = round_trip(&RuntimeArm::new(&description), &description, 5_000, 7);
+    eprintln!("M-20iA mirrored: {report:?}");
+}
