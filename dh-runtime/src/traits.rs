@@ -16,5 +16,9 @@ pub trait InverseKinematics<const N: usize>: ForwardKinematics<N> {
     fn inverse(&self, pose: &Isometry3<f64>) -> Result<Solutions<N>, IkError>;
 
     /// The solution closest to `current` (joint distance, every joint weighted 1).
-    fn inverse_nearest(&self, pose: &Isometry3<f64>, current: &[f64; N]) -> Result<[f64; N], IkError>;
+    fn inverse_nearest(
+        &self,
+        pose: &Isometry3<f64>,
+        current: &[f64; N],
+    ) -> Result<[f64; N], IkError>;
 }
