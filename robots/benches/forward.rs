@@ -3,6 +3,9 @@
 //! `Chain::end_pose`, rs-opw-kinematics' `forward` (closed-form OPW model) and
 //! the `k` crate's serial chain, all proven equal to each other by `tests/tests/peers_agree.rs`.
 //!
+//! `floor_six_sin_cos` is no contender: it times only the six `sin_cos` calls every pose needs, the
+//! floor under any closed form that uses the standard library's trigonometry.
+//!
 //! Run with `cargo bench -p robots --bench forward`. One iteration evaluates all 64 vectors, so the
 //! time per pose is the reported time / 64 (criterion also prints it as throughput).
 
@@ -61,6 +64,15 @@ fn forward(c: &mut Criterion) {
         b.iter(|| {
             for q in &joints {
                 black_box(Kr210::forward_parts(black_box(q)));
+            }
+        })
+    });
+    group.bench_function("floor_six_sin_cos", |b| {
+        // Not a contender: the six `f64::sin_cos` calls any KR210 pose needs, and nothing else.
+        b.iter(|| {
+            for q in &joints {
+                let q = black_box(q);
+                black_box(q.map(f64::sin_cos));
             }
         })
     });
