@@ -5,6 +5,8 @@
 # shoulder axis above the mounting surface (Corke's MATLAB model uses d1 = 0); d3 = 0.15005 m is the
 # lateral shoulder offset, a3 = 0.0203 m the elbow offset.
 # Checked: with d1 = 0 the zero pose is Corke's published fkine(qz) = (0.4521, -0.15005, 0.4318) (offline).
+# tests/tests/peers_agree.rs compares the chain with our OPW transcription of the same table run by
+# rs-opw-kinematics (b = -0.15005, a2 = 0.0203; an independent model, not an independent source).
 name: PUMA 560
 convention: standard
 ik: closed
