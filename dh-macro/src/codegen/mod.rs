@@ -59,6 +59,9 @@ pub struct Bodies {
     pub frames: Body,
     /// `link_transforms`: one output per DH row.
     pub links: Body,
+    /// `forward_parts_sin_cos`: the tool pose from the joints' sines and cosines (`None` for an
+    /// arm with a prismatic joint).
+    pub forward_sin_cos: Option<Body>,
 }
 
 impl Bodies {
@@ -68,6 +71,7 @@ impl Bodies {
             forward: straight_line::body(&plan.forward),
             frames: straight_line::body(&plan.frames),
             links: straight_line::body(&plan.links),
+            forward_sin_cos: straight_line::body_from_sin_cos(&plan.forward),
         }
     }
 }
@@ -96,13 +100,29 @@ pub fn forward(
     let [sin_cos, multiplications, additions] =
         [counts.sin_cos, counts.multiplications, counts.additions].map(Literal::usize_unsuffixed);
 
-    let forward_body = pose_body(&bodies.forward, |entries| {
+    let parts = |entries: &[[TokenStream; 12]]| {
         let [r00, r01, r02, px, r10, r11, r12, py, r20, r21, r22, pz] = &entries[0];
         quote! {
             (
                 ::dh_runtime::nalgebra::Matrix3::new(#r00, #r01, #r02, #r10, #r11, #r12, #r20, #r21, #r22),
                 ::dh_runtime::nalgebra::Vector3::new(#px, #py, #pz),
             )
+        }
+    };
+    let forward_body = pose_body(&bodies.forward, parts);
+    let forward_sin_cos = bodies.forward_sin_cos.as_ref().map(|body| {
+        let body = pose_body(body, parts);
+        quote! {
+            /// The tool pose as `forward_parts` computes it, but from each joint's
+            /// `(sin qᵢ, cos qᵢ)` instead of `q`: sum angles by angle addition, so no
+            /// trigonometric function is evaluated (the closed-form solver verifies its branches
+            /// with it, from the sines and cosines it already has).
+            #[inline]
+            pub fn forward_parts_sin_cos(
+                sin_cos: &[(f64, f64); #n],
+            ) -> (::dh_runtime::nalgebra::Matrix3<f64>, ::dh_runtime::nalgebra::Vector3<f64>) {
+                #body
+            }
         }
     });
     let isometries = |entries: &[[TokenStream; 12]]| {
@@ -160,6 +180,8 @@ pub fn forward(
             ) -> (::dh_runtime::nalgebra::Matrix3<f64>, ::dh_runtime::nalgebra::Vector3<f64>) {
                 #forward_body
             }
+
+            #forward_sin_cos
 
             #[doc = #frames_doc]
             pub fn frames(q: &[f64; #n]) -> [::dh_runtime::nalgebra::Isometry3<f64>; #frame_count] {

@@ -35,8 +35,36 @@ struct Emitter<'a> {
     bound: HashMap<NodeId, Ident>,
 }
 
+/// Where the sines and cosines of the angles come from.
+#[derive(Clone, Copy, PartialEq, Eq)]
+enum Trig {
+    /// One `sin_cos` per angle of `q: &[f64; N]`.
+    FromJoints,
+    /// Angle-addition products of the joints' given `sin_cos: &[(f64, f64); N]` (no trigonometry).
+    Given,
+}
+
 /// Emits `program` as straight-line code over `q: &[f64; N]`.
 pub fn body(program: &Program) -> Body {
+    body_with(program, Trig::FromJoints)
+}
+
+/// Emits `program` as straight-line code over `sin_cos: &[(f64, f64); N]`, each joint's
+/// `(sin qᵢ, cos qᵢ)`: sum angles such as `q2 + q3` become angle-addition products and constant
+/// offsets fold into the coefficients, so the body evaluates no trigonometric function. `None`
+/// when the program uses a joint value itself (a prismatic joint).
+pub fn body_from_sin_cos(program: &Program) -> Option<Body> {
+    let reachable = program.graph.reachable(&program.roots());
+    if reachable
+        .iter()
+        .any(|&id| matches!(program.graph.node(id), Node::Var(_)))
+    {
+        return None;
+    }
+    Some(body_with(program, Trig::Given))
+}
+
+fn body_with(program: &Program, trig: Trig) -> Body {
     let graph = &program.graph;
     let roots = program.roots();
     let reachable = graph.reachable(&roots);
@@ -56,7 +84,7 @@ pub fn body(program: &Program) -> Body {
         trig: HashMap::new(),
         bound: HashMap::new(),
     };
-    statements.extend(emitter.trig_statements(&reachable));
+    statements.extend(emitter.trig_statements(&reachable, trig));
     let mut next = 0usize;
     for &id in &reachable {
         let shared = uses.get(&id).copied().unwrap_or(0) > 1;
@@ -84,7 +112,7 @@ pub fn body(program: &Program) -> Body {
 }
 
 impl Emitter<'_> {
-    fn trig_statements(&mut self, reachable: &[NodeId]) -> TokenStream {
+    fn trig_statements(&mut self, reachable: &[NodeId], trig: Trig) -> TokenStream {
         let mut used: Vec<(usize, bool, bool)> = Vec::new();
         for &id in reachable {
             let (n, is_sin) = match self.graph.node(id) {
@@ -103,19 +131,24 @@ impl Emitter<'_> {
         used.sort_unstable_by(|a, b| self.graph.angles()[a.0].cmp(&self.graph.angles()[b.0]));
         let mut taken = HashSet::new();
         let mut out = TokenStream::new();
+        let mut given = GivenTrig::default();
         for (n, sin, cos) in used {
             let angle = &self.graph.angles()[n];
             let stem = unique(stem(angle), &mut taken);
             let (s, c) = (format_ident!("s{}", stem), format_ident!("c{}", stem));
-            let argument = angle_expression(angle);
-            out.extend(match (sin, cos) {
-                (true, true) => quote! { let (#s, #c) = #argument.sin_cos(); },
-                (true, false) => quote! { let #s = #argument.sin(); },
-                _ => quote! { let #c = #argument.cos(); },
-            });
+            if trig == Trig::Given {
+                out.extend(given.statements(angle, &s, &c));
+            } else {
+                let argument = angle_expression(angle);
+                out.extend(match (sin, cos) {
+                    (true, true) => quote! { let (#s, #c) = #argument.sin_cos(); },
+                    (true, false) => quote! { let #s = #argument.sin(); },
+                    _ => quote! { let #c = #argument.cos(); },
+                });
+            }
             self.trig.insert(n, (s, c));
         }
-        out
+        given.prefix().into_iter().chain(out).collect()
     }
 
     fn expression(&self, id: NodeId) -> (TokenStream, Precedence) {
@@ -173,6 +206,66 @@ impl Emitter<'_> {
         } else {
             (a, b)
         }
+    }
+}
+
+/// The sines and cosines of angles from the joints' given ones, by angle addition.
+#[derive(Default)]
+struct GivenTrig {
+    /// Joints whose `(sin, cos)` is read from `sin_cos`, as `(sqN, cqN)`.
+    joints: Vec<usize>,
+}
+
+impl GivenTrig {
+    /// `let (sqN, cqN) = sin_cos[N - 1];` for every joint used.
+    fn prefix(&self) -> TokenStream {
+        let mut joints = self.joints.clone();
+        joints.sort_unstable();
+        let mut out = TokenStream::new();
+        for j in joints {
+            let (s, c) = (format_ident!("sq{}", j + 1), format_ident!("cq{}", j + 1));
+            let index = Literal::usize_unsuffixed(j);
+            out.extend(quote! { let (#s, #c) = sin_cos[#index]; });
+        }
+        out
+    }
+
+    /// `let s = …; let c = …;` for `angle`: `Σ kᵢ qᵢ + offset` built up term by term with
+    /// `sin(α + β) = sα cβ + cα sβ`, `cos(α + β) = cα cβ − sα sβ`.
+    fn statements(&mut self, angle: &Angle, s: &Ident, c: &Ident) -> TokenStream {
+        // (sin, cos) of the partial sum so far; `None` while it is still 0.
+        let mut partial: Option<(TokenStream, TokenStream)> = None;
+        if angle.offset != 0.0 {
+            let (so, co) = angle.offset.sin_cos();
+            let (so, co) = (constant(so).0, constant(co).0);
+            partial = Some((quote!((#so)), quote!((#co))));
+        }
+        for &(joint, coefficient) in &angle.terms {
+            if !self.joints.contains(&joint) {
+                self.joints.push(joint);
+            }
+            let (sj, cj) = (
+                format_ident!("sq{}", joint + 1),
+                format_ident!("cq{}", joint + 1),
+            );
+            // A negative coefficient turns by −qⱼ: sine negated.
+            let sine = if coefficient < 0 {
+                quote!((-#sj))
+            } else {
+                quote!(#sj)
+            };
+            for _ in 0..coefficient.unsigned_abs() {
+                partial = Some(match partial {
+                    None => (sine.clone(), quote!(#cj)),
+                    Some((sa, ca)) => (
+                        quote!((#sa * #cj + #ca * #sine)),
+                        quote!((#ca * #cj - #sa * #sine)),
+                    ),
+                });
+            }
+        }
+        let (sa, ca) = partial.unwrap_or_else(|| (quote!(0.0), quote!(1.0)));
+        quote! { let #s = #sa; let #c = #ca; }
     }
 }
 
@@ -258,6 +351,51 @@ mod tests {
     use crate::symbolic::model::Model;
     use crate::symbolic::plan::Plan;
     use crate::test_robots;
+
+    /// The sin/cos variant computes what the graph computes, to rounding, from the joints' sines
+    /// and cosines alone.
+    #[test]
+    fn sin_cos_body_is_the_graph() {
+        for description in [test_robots::kr210(), test_robots::snake(7)] {
+            let plan = Plan::new(&Model::new(&description));
+            let program = &plan.forward;
+            let emitted = body_from_sin_cos(program).expect("all joints revolute");
+            let statements = &emitted.statements;
+            let q: Vec<f64> = (0..description.dof())
+                .map(|i| 0.3 + 0.7 * i as f64)
+                .collect();
+            // The interpreter has no arrays: read each joint's pair as `q[i].sin_cos()` instead.
+            let mut text = statements.to_string();
+            for i in 0..q.len() {
+                text = text.replace(&format!("sin_cos [{i}]"), &format!("q [{i}] . sin_cos ()"));
+            }
+            let statements: TokenStream = text.parse().unwrap();
+            let compiled = Compiled::new(&statements, &emitted.entries).unwrap();
+            let values = program.graph.eval(&q);
+            let outputs = compiled.run(&q).unwrap();
+            for (n, id) in program.outputs[0].entries().iter().enumerate() {
+                let expected = values[id.0 as usize];
+                let got = outputs[0][n / 4][n % 4];
+                assert!(
+                    (got - expected).abs() < 1e-13,
+                    "{} {got} {expected}",
+                    description.name
+                );
+            }
+        }
+    }
+
+    #[test]
+    fn sin_cos_body_evaluates_no_trigonometry() {
+        let plan = Plan::new(&Model::new(&test_robots::kr210()));
+        let emitted = body_from_sin_cos(&plan.forward).unwrap();
+        let text = emitted.statements.to_string();
+        assert!(
+            !text.contains("sin_cos ()") && !text.contains(". sin"),
+            "{text}"
+        );
+        assert!(text.contains("sin_cos [2]"), "{text}");
+    }
 
     /// The printed code computes bit for bit what the graph computes: parentheses and operand order
     /// survive printing.

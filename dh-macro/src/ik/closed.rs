@@ -1,11 +1,14 @@
-//! Emission of the closed-form solver: the arm's geometry as a `const` of literals, the
-//! `InverseKinematics<6>` impl and the inherent `wrist_centre` and `inverse_nearest_weighted`.
+//! Emission of the closed-form solver: the straight-line solver specialised to the arm
+//! ([`solver`](super::solver)), the `InverseKinematics<6>` impl and the inherent `wrist_centre`
+//! and `inverse_nearest_weighted`, and the arm's geometry as a `const` of literals (the input of
+//! the runtime reference solver, for tests and tools).
 
 use dh_runtime::ik::SphericalWristArm;
 use proc_macro2::TokenStream;
 use quote::quote;
 
 use super::literal::{array, borrowed_str, float, limits, vector};
+use super::solver;
 
 /// The geometry as a `::dh_runtime::ik::SphericalWristArm { .. }` expression.
 fn geometry(arm: &SphericalWristArm) -> TokenStream {
@@ -83,13 +86,23 @@ pub fn emit(arm: &SphericalWristArm, ident: &syn::Ident) -> TokenStream {
     let doc_geometry = format!(
         "The geometry of the closed-form inverse kinematics, derived from the DH table at compile \
          time: joint axes as lines at q = 0 (wrist centre at q = 0: {:?} m; wrist centre in tool \
-         coordinates: {:?} m).",
+         coordinates: {:?} m). The emitted solver has it folded in; \
+         `INVERSE_GEOMETRY.solve(pose, seed, Self::forward_parts)` is the runtime reference it is \
+         tested against.",
         arm.wrist_centre_zero, arm.wrist_centre_in_tool
     );
+    let solver::Emitted {
+        inverse_into,
+        wrist_centre,
+        constants,
+    } = solver::emit(arm, ident);
+    let inverse_into = super::fold::prune_unused_lets(inverse_into);
     quote! {
         impl #ident {
             #[doc = #doc_geometry]
             pub const INVERSE_GEOMETRY: ::dh_runtime::ik::SphericalWristArm = #geometry;
+
+            #constants
 
             /// The wrist centre of a tool pose: the point where joint axes 4, 5 and 6 meet when the
             /// tool is at `pose` (the write-up's equation (1), for any tool).
@@ -97,9 +110,10 @@ pub fn emit(arm: &SphericalWristArm, ident: &syn::Ident) -> TokenStream {
             pub fn wrist_centre(
                 pose: &::dh_runtime::nalgebra::Isometry3<f64>,
             ) -> ::dh_runtime::nalgebra::Point3<f64> {
-                static GEOMETRY: ::dh_runtime::ik::SphericalWristArm = #ident::INVERSE_GEOMETRY;
-                GEOMETRY.wrist_centre(pose)
+                #wrist_centre
             }
+
+            #inverse_into
 
             /// The solution nearest to `current` by the weighted squared joint distance
             /// Σ wᵢ (qᵢ − currentᵢ)², over every branch and every 2π-equivalent within the limits.
@@ -116,9 +130,21 @@ pub fn emit(arm: &SphericalWristArm, ident: &syn::Ident) -> TokenStream {
                 current: &[f64; 6],
                 weights: &[f64; 6],
             ) -> ::core::result::Result<[f64; 6], ::dh_runtime::IkError> {
-                static GEOMETRY: ::dh_runtime::ik::SphericalWristArm = #ident::INVERSE_GEOMETRY;
-                GEOMETRY.solve_nearest(pose, current, weights, |q| {
-                    Self::forward_parts(q)
+                if !current.iter().all(|x| x.is_finite()) {
+                    return ::core::result::Result::Err(::dh_runtime::IkError::InvalidJoints {
+                        reason: "`current` has a non-finite value".into(),
+                    });
+                }
+                if !weights.iter().all(|w| w.is_finite() && *w >= 0.0) {
+                    return ::core::result::Result::Err(::dh_runtime::IkError::InvalidJoints {
+                        reason: "the weights must be finite and non-negative".into(),
+                    });
+                }
+                let mut solutions = ::dh_runtime::Solutions::new();
+                Self::inverse_into(pose, current, &mut solutions)?;
+                solutions.nearest(current, weights).ok_or_else(|| {
+                    ::dh_runtime::ik::spherical_wrist::Failures::default()
+                        .error(&Self::IK_JOINT_NAMES, &Self::IK_LIMITS)
                 })
             }
         }
@@ -134,10 +160,16 @@ pub fn emit(arm: &SphericalWristArm, ident: &syn::Ident) -> TokenStream {
                 &self,
                 pose: &::dh_runtime::nalgebra::Isometry3<f64>,
             ) -> ::core::result::Result<::dh_runtime::Solutions<6>, ::dh_runtime::IkError> {
-                static GEOMETRY: ::dh_runtime::ik::SphericalWristArm = #ident::INVERSE_GEOMETRY;
-                GEOMETRY.solve(pose, &[0.0; 6], |q| {
-                    Self::forward_parts(q)
-                })
+                // Built in place inside the result, so the 3 KB set is never copied on return.
+                let mut result = ::core::result::Result::Ok(::dh_runtime::Solutions::new());
+                if let ::core::result::Result::Ok(solutions) = &mut result {
+                    if let ::core::result::Result::Err(error) =
+                        Self::inverse_into(pose, &[0.0; 6], solutions)
+                    {
+                        result = ::core::result::Result::Err(error);
+                    }
+                }
+                result
             }
 
             /// The solution nearest to `current` (every joint weighted 1); see

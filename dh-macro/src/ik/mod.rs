@@ -6,8 +6,10 @@
 //! runtime's numeric solver ([`numeric`]); `ik: none` emits nothing.
 
 mod closed;
+mod fold;
 mod literal;
 mod numeric;
+mod solver;
 
 use dh_runtime::{Description, IkMode};
 use proc_macro2::TokenStream;

@@ -32,7 +32,7 @@ pub const WRIST_SINGULAR_SINE: f64 = 1e-13;
 
 /// Wrist centres farther than this (metres) from axis 1's point are rejected as unreachable
 /// before any arithmetic that could overflow.
-const FAR_AWAY: f64 = 1e12;
+pub const FAR_AWAY: f64 = 1e12;
 
 /// The geometry of one arm of the class, all in the base frame at q = 0 (see the module docs).
 ///
@@ -108,9 +108,9 @@ fn v(a: &[f64; 3]) -> Vector3<f64> {
     Vector3::new(a[0], a[1], a[2])
 }
 
-/// The flip of a wrist joint by half a turn, kept in (−π, π].
+/// The flip of a joint by half a turn, kept in (−π, π].
 #[inline(always)]
-fn half_turn(angle: f64) -> f64 {
+pub fn half_turn(angle: f64) -> f64 {
     if angle > 0.0 {
         angle - std::f64::consts::PI
     } else {
@@ -151,14 +151,79 @@ struct ArmBranch {
     reference: Vector3<f64>,
 }
 
-/// Why the solver produced nothing, gathered while it runs.
-#[derive(Default)]
-struct Failures {
+/// Why the solver produced nothing, gathered while it runs (shared with the solver `dh-macro`
+/// emits, so that both explain a failure the same way).
+#[derive(Debug, Default)]
+pub struct Failures {
     /// Smallest distance (metres) by which a branch missed the reach.
     reach_excess: Option<f64>,
     /// The blocked branch with the smallest total limit violation over all six joints:
     /// (total, worst joint, its value).
     limit: Option<(f64, usize, f64)>,
+}
+
+impl Failures {
+    /// Records an elbow that cannot reach: the wrist centre lies `distance2.sqrt()` from axis 2 in
+    /// the plane of motion, and the arm reaches `(near, far)`.
+    #[cold]
+    pub fn record_reach(&mut self, distance2: f64, (near, far): (f64, f64)) {
+        let distance = distance2.sqrt();
+        let excess = (distance - far).max(near - distance).max(0.0);
+        self.reach_excess = Some(self.reach_excess.map_or(excess, |e: f64| e.min(excess)));
+    }
+
+    /// Whether every joint of `q` has a 2π-equivalent within `limits`; if not, records the branch
+    /// (scored by its total violation, with its worst joint) and returns false.
+    #[inline]
+    pub fn record_blocked(&mut self, q: &[f64; 6], limits: &[Option<(f64, f64)>; 6]) -> bool {
+        let mut total_gap = 0.0;
+        let mut worst: Option<(f64, usize, f64)> = None;
+        for (j, &value) in q.iter().enumerate() {
+            let Some((lower, upper)) = limits[j] else {
+                continue;
+            };
+            if equivalent_range(value, limits[j]).1 == 0 {
+                let (gap, nearest) = nearest_outside(value, lower, upper);
+                total_gap += gap;
+                if worst.is_none_or(|(largest, _, _)| gap > largest) {
+                    worst = Some((gap, j, nearest));
+                }
+            }
+        }
+        match worst {
+            None => true,
+            Some((_, joint, value)) => {
+                if self.limit.is_none_or(|(best, _, _)| total_gap < best) {
+                    self.limit = Some((total_gap, joint, value));
+                }
+                false
+            }
+        }
+    }
+
+    /// The error for a pose that produced no solution: the joint of the least-blocked branch,
+    /// else how far the pose is out of reach.
+    #[cold]
+    pub fn error(
+        &self,
+        names: &[Cow<'static, str>; 6],
+        limits: &[Option<(f64, f64)>; 6],
+    ) -> IkError {
+        if let Some((_, joint, value)) = self.limit {
+            let (lower, upper) =
+                limits[joint].unwrap_or((-std::f64::consts::PI, std::f64::consts::PI));
+            return IkError::OutsideLimits {
+                joint: joint + 1,
+                name: names[joint].clone(),
+                value,
+                lower,
+                upper,
+            };
+        }
+        IkError::Unreachable {
+            distance: self.reach_excess.unwrap_or(0.0),
+        }
+    }
 }
 
 impl SphericalWristArm {
@@ -237,7 +302,7 @@ impl SphericalWristArm {
                     let count = self.wrist_branches(arm, seed[3], &mut wrists);
                     for wrist in &wrists[..count] {
                         let q = [arm.q[0], arm.q[1], arm.q[2], wrist[0], wrist[1], wrist[2]];
-                        self.record_blocked(&q, 0, &mut failures);
+                        self.record_blocked(&q, &mut failures);
                     }
                 }
             }
@@ -373,11 +438,7 @@ impl SphericalWristArm {
                     1
                 }
                 Harmonic::Degenerate | Harmonic::None { .. } => {
-                    let distance = distance2.sqrt();
-                    let (near, far) = self.elbow_reach;
-                    let excess = (distance - far).max(near - distance).max(0.0);
-                    failures.reach_excess =
-                        Some(failures.reach_excess.map_or(excess, |e: f64| e.min(excess)));
+                    failures.record_reach(distance2, self.elbow_reach);
                     0
                 }
             };
@@ -487,7 +548,7 @@ impl SphericalWristArm {
     ) where
         F: Fn(&[f64; 6]) -> (Matrix3<f64>, Vector3<f64>),
     {
-        if !self.record_blocked(q, 0, failures) {
+        if !self.record_blocked(q, failures) {
             return;
         }
         let mut firsts = [0.0; 6];
@@ -533,52 +594,15 @@ impl SphericalWristArm {
             .all(|(&value, &limits)| equivalent_range(value, limits).1 > 0)
     }
 
-    /// Whether joints `offset..offset + values.len()` at `values` each have a 2π-equivalent within
-    /// their limits; if not, records the branch in `failures` (scored by its total violation, with
-    /// its worst joint) and returns false.
+    /// Whether every joint of branch `q` has a 2π-equivalent within its limits; if not, records
+    /// the branch in `failures` and returns false.
     #[inline(always)]
-    fn record_blocked(&self, values: &[f64], offset: usize, failures: &mut Failures) -> bool {
-        let mut total_gap = 0.0;
-        let mut worst: Option<(f64, usize, f64)> = None;
-        for (i, &value) in values.iter().enumerate() {
-            let j = offset + i;
-            let Some((lower, upper)) = self.limits[j] else {
-                continue;
-            };
-            if equivalent_range(value, self.limits[j]).1 == 0 {
-                let (gap, nearest) = nearest_outside(value, lower, upper);
-                total_gap += gap;
-                if worst.is_none_or(|(largest, _, _)| gap > largest) {
-                    worst = Some((gap, j, nearest));
-                }
-            }
-        }
-        match worst {
-            None => true,
-            Some((_, joint, value)) => {
-                if failures.limit.is_none_or(|(best, _, _)| total_gap < best) {
-                    failures.limit = Some((total_gap, joint, value));
-                }
-                false
-            }
-        }
+    fn record_blocked(&self, q: &[f64; 6], failures: &mut Failures) -> bool {
+        failures.record_blocked(q, &self.limits)
     }
 
     /// The error for a pose that produced no solution.
     fn explain(&self, failures: &Failures) -> IkError {
-        if let Some((_, joint, value)) = failures.limit {
-            let (lower, upper) =
-                self.limits[joint].unwrap_or((-std::f64::consts::PI, std::f64::consts::PI));
-            return IkError::OutsideLimits {
-                joint: joint + 1,
-                name: self.names[joint].clone(),
-                value,
-                lower,
-                upper,
-            };
-        }
-        IkError::Unreachable {
-            distance: failures.reach_excess.unwrap_or(0.0),
-        }
+        failures.error(&self.names, &self.limits)
     }
 }
