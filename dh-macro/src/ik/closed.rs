@@ -152,7 +152,8 @@ pub fn emit(arm: &SphericalWristArm, ident: &syn::Ident) -> TokenStream {
         impl ::dh_runtime::InverseKinematics<6> for #ident {
             /// Every solution within the joint limits, in closed form: shoulder × elbow × wrist
             /// branches (up to 8), each with every 2π-equivalent inside the limits, each branch
-            /// checked by the generated forward kinematics (1e-9 m, 1e-9 rad). Order: shoulder, elbow, wrist
+            /// checked by the generated forward kinematics from the branch's sines and cosines
+            /// (1e-9 m, 1e-9 rad). Order: shoulder, elbow, wrist
             /// branch, then the equivalents in ascending lexicographic order. Singular joints
             /// (joint 1 with the wrist centre on axis 1, joint 4 at a wrist singularity) are 0.
             #[inline]

@@ -1,7 +1,8 @@
 //! Inverse kinematics: structure analysis at compile time and emission of the solver.
 //!
 //! `ik: closed` (the default) runs [`dh_runtime::ik::analyse`] on the description and emits the
-//! closed-form solver with the arm's geometry folded into literals ([`closed`]); a structure outside
+//! closed-form solver as straight-line code specialised to the arm ([`closed`], [`solver`], with
+//! the constant folding of [`fold`]); a structure outside
 //! the class is a compile error that says what was found and how to proceed. `ik: numeric` emits the
 //! runtime's numeric solver ([`numeric`]); `ik: none` emits nothing.
 

@@ -373,7 +373,15 @@ fn arm_branches(
                 let q3 = if elbow == 0 {
                     s3.atan2(c3)
                 } else {
-                    ::dh_runtime::ik::angles::wrap(#twice_phase - first_q3)
+                    // 2φ3 ∈ (−2π, 2π] and q3 ∈ (−π, π]: one exact step of 2π wraps it.
+                    let q3 = #twice_phase - first_q3;
+                    if q3 > ::core::f64::consts::PI {
+                        q3 - ::core::f64::consts::TAU
+                    } else if q3 <= -::core::f64::consts::PI {
+                        q3 + ::core::f64::consts::TAU
+                    } else {
+                        q3
+                    }
                 };
                 first_q3 = q3;
                 #joint2

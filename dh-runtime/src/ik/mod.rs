@@ -3,8 +3,9 @@
 //! wrapping and 2π-equivalents ([`angles`]) and the solver for 6R arms with a spherical wrist
 //! ([`spherical_wrist`]).
 //!
-//! Generated code holds a [`SphericalWristArm`] as a `const` of literals and calls its solver, so
-//! every geometric constant is folded at compile time; the solver allocates nothing.
+//! `dh-macro` emits the solver of a [`SphericalWristArm`] as straight-line code with every
+//! geometric constant folded at compile time; [`SphericalWristArm::solve`] is its reference
+//! implementation. Neither allocates.
 
 pub mod angles;
 pub mod spherical_wrist;

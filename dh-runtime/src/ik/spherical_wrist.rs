@@ -4,8 +4,11 @@
 //! The arm is described geometrically — joint axes as lines at q = 0 and the zero pose `M` — so
 //! that forward kinematics is the product of exponentials `e^{ξ1 q1} ⋯ e^{ξ6 q6} · M` whatever the
 //! DH convention, the joint offsets and the signs of the table. [`structure`](super::structure)
-//! derives a [`SphericalWristArm`] from a description; `dh-macro` emits it as a `const` of f64
-//! literals and calls the (fully inlined) solver with it. Nothing allocates.
+//! derives a [`SphericalWristArm`] from a description. `dh-macro` emits this algorithm as
+//! straight-line code specialised to the arm (the geometry folded in, compile-time branches
+//! resolved, each branch verified from its sines and cosines); this implementation is the
+//! reference the emitted solver is tested against, and [`Failures`] is shared by both. Nothing
+//! allocates.
 //!
 //! Solution order (stable): shoulder branch (first, second), then elbow branch, then wrist branch
 //! (unflipped, flipped); within one branch the 2π-equivalents inside the limits in ascending
