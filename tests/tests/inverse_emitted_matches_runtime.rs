@@ -10,6 +10,16 @@ use dh_runtime::rng::SplitMix64;
 use dh_runtime::{ForwardKinematics, IkError, InverseKinematics};
 use robots::{AbbIrb2400, FanucM20ia, Kr210, Puma560};
 
+/// A non-orthogonal wrist with free joints (`inverse_emitted/tilted_wrist.yaml`).
+#[derive(dh_macro::Kinematics)]
+#[dh(file = "tests/inverse_emitted/tilted_wrist.yaml")]
+struct TiltedWrist;
+
+/// Antiparallel axes 2 and 3, a lateral shoulder offset (`inverse_emitted/mirrored.yaml`).
+#[derive(dh_macro::Kinematics)]
+#[dh(file = "tests/inverse_emitted/mirrored.yaml")]
+struct Mirrored;
+
 /// Poses per robot.
 const POSES: usize = 20_000;
 
@@ -211,6 +221,26 @@ fn m20ia() {
         "M-20iA",
         4,
     );
+}
+
+#[test]
+fn tilted_wrist() {
+    let geometry = &TiltedWrist::INVERSE_GEOMETRY;
+    assert!(!geometry.half_turn_flip && geometry.limits[0].is_none());
+    agree(
+        &TiltedWrist,
+        geometry,
+        TiltedWrist::forward_parts,
+        "tilted wrist",
+        6,
+    );
+}
+
+#[test]
+fn mirrored() {
+    let geometry = &Mirrored::INVERSE_GEOMETRY;
+    assert!(geometry.parallel_sign < 0.0 && !geometry.shoulder_half_turn);
+    agree(&Mirrored, geometry, Mirrored::forward_parts, "mirrored", 7);
 }
 
 /// Poses with the wrist centre on axis 1 (shoulder singularity): both keep joint 1 at the seed.
