@@ -34,6 +34,11 @@ fn destructure(stem: &str, expression: TokenStream) -> TokenStream {
     quote! { let [#x, #y, #z] = #expression; }
 }
 
+/// `i` as an index literal without suffix (`q[2]`, not `q[2usize]`).
+fn index(i: usize) -> proc_macro2::Literal {
+    proc_macro2::Literal::usize_unsuffixed(i)
+}
+
 /// `[x, y, z]` of a folded vector.
 fn vector_expression(v: &V3) -> TokenStream {
     let [x, y, z] = v.each_ref().map(Lin::emit);
@@ -43,7 +48,10 @@ fn vector_expression(v: &V3) -> TokenStream {
 /// `rotation · c` for the pose's runtime rotation matrix and a constant vector.
 fn rotate_constant(c: &[f64; 3]) -> V3 {
     std::array::from_fn(|i| {
-        let row: V3 = std::array::from_fn(|j| Lin::atom(quote!(rotation[(#i, #j)])));
+        let row: V3 = std::array::from_fn(|j| {
+            let (i, j) = (index(i), index(j));
+            Lin::atom(quote!(rotation[(#i, #j)]))
+        });
         fold::dot_constant(c, &row)
     })
 }
@@ -106,7 +114,10 @@ pub fn emit(arm: &SphericalWristArm, ident: &syn::Ident) -> Emitted {
     let push = push_within_limits(arm, ident);
     let arm_within = (0..3)
         .filter_map(|j| {
-            let q = quote!(arm.q[#j]);
+            let q = {
+                let j = index(j);
+                quote!(arm.q[#j])
+            };
             within_limits_check(arm, j, &q)
         })
         .collect::<Vec<_>>();
@@ -576,17 +587,18 @@ fn push_within_limits(arm: &SphericalWristArm, ident: &syn::Ident) -> TokenStrea
     let mut loops: Vec<usize> = Vec::new();
     let mut values = Vec::new();
     for j in 0..6 {
+        let at = index(j);
         let first = format_ident!("first{}", j + 1);
         let count = format_ident!("count{}", j + 1);
         let value = format_ident!("q{}", j + 1);
         match arm.limits[j] {
             None => {
-                ranges.extend(quote! { let #value = ::dh_runtime::ik::angles::wrap(q[#j]); });
+                ranges.extend(quote! { let #value = ::dh_runtime::ik::angles::wrap(q[#at]); });
             }
             Some((lower, upper)) => {
                 let l = limits(&arm.limits[j]);
                 ranges.extend(quote! {
-                    let (#first, #count) = ::dh_runtime::ik::angles::equivalent_range(q[#j], #l);
+                    let (#first, #count) = ::dh_runtime::ik::angles::equivalent_range(q[#at], #l);
                 });
                 if j >= 3 {
                     wrist_checks.push(quote!(#count == 0));
