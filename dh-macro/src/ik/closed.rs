@@ -142,7 +142,17 @@ pub fn emit(arm: &SphericalWristArm, ident: &syn::Ident) -> TokenStream {
                 }
                 let mut solutions = ::dh_runtime::Solutions::new();
                 Self::inverse_into(pose, current, &mut solutions)?;
-                solutions.nearest(current, weights).ok_or_else(|| {
+                // As `Solutions::nearest` (the first of equal minima), each distance computed once.
+                let mut nearest: ::core::option::Option<(f64, [f64; 6])> = ::core::option::Option::None;
+                for q in solutions.iter() {
+                    let distance: f64 = (0..6)
+                        .map(|j| weights[j] * (q[j] - current[j]) * (q[j] - current[j]))
+                        .sum();
+                    if nearest.is_none_or(|(best, _)| distance.total_cmp(&best).is_lt()) {
+                        nearest = ::core::option::Option::Some((distance, *q));
+                    }
+                }
+                nearest.map(|(_, q)| q).ok_or_else(|| {
                     ::dh_runtime::ik::spherical_wrist::Failures::default()
                         .error(&Self::IK_JOINT_NAMES, &Self::IK_LIMITS)
                 })
