@@ -53,16 +53,23 @@ impl<const N: usize> Solutions<N> {
         self.len = kept;
     }
 
-    /// The solution nearest to `current` by weighted squared joint distance, if any.
+    /// The solution nearest to `current` by weighted squared joint distance, if any; of equally near
+    /// solutions the first.
     pub fn nearest(&self, current: &[f64; N], weights: &[f64; N]) -> Option<[f64; N]> {
         let distance = |q: &[f64; N]| -> f64 {
             (0..N)
                 .map(|j| weights[j] * (q[j] - current[j]) * (q[j] - current[j]))
                 .sum()
         };
-        self.iter()
-            .min_by(|a, b| distance(a).total_cmp(&distance(b)))
-            .copied()
+        // One distance per solution; the first of equal minima wins (a stable, documented choice).
+        let mut best: Option<(f64, &[f64; N])> = None;
+        for q in self.iter() {
+            let d = distance(q);
+            if best.is_none_or(|(b, _)| d < b) {
+                best = Some((d, q));
+            }
+        }
+        best.map(|(_, q)| *q)
     }
 }
 
