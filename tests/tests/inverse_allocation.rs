@@ -2,32 +2,12 @@
 //! the wrist centre and the unreachable and outside-limits errors. A counting global allocator sees
 //! every allocation of this test binary, which therefore holds a single test.
 
-use std::alloc::{GlobalAlloc, Layout, System};
-use std::sync::atomic::{AtomicUsize, Ordering};
+mod counting_allocator;
 
+use counting_allocator::allocations_during;
 use dh_runtime::nalgebra::Isometry3;
 use dh_runtime::{ForwardKinematics, IkError, InverseKinematics};
 use robots::Kr210;
-
-struct Counting;
-
-static ALLOCATIONS: AtomicUsize = AtomicUsize::new(0);
-
-unsafe impl GlobalAlloc for Counting {
-    unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
-        ALLOCATIONS.fetch_add(1, Ordering::Relaxed);
-        // SAFETY: forwarded unchanged to the system allocator.
-        unsafe { System.alloc(layout) }
-    }
-
-    unsafe fn dealloc(&self, ptr: *mut u8, layout: Layout) {
-        // SAFETY: `ptr` came from `alloc` above, i.e. from the system allocator.
-        unsafe { System.dealloc(ptr, layout) }
-    }
-}
-
-#[global_allocator]
-static GLOBAL: Counting = Counting;
 
 #[test]
 fn closed_form_solver_does_not_allocate() {
@@ -40,17 +20,17 @@ fn closed_form_solver_does_not_allocate() {
     let seed = [0.35, 0.25, -0.25, 1.05, 0.65, -0.45];
     let mut counts = [0usize; 4];
     let mut errors = [None, None, None, None];
-    let before = ALLOCATIONS.load(Ordering::Relaxed);
-    for (i, pose) in poses.iter().enumerate() {
-        match Kr210.inverse(pose) {
-            Ok(solutions) => counts[i] = solutions.len(),
-            Err(error) => errors[i] = Some(error),
+    let allocations = allocations_during(|| {
+        for (i, pose) in poses.iter().enumerate() {
+            match Kr210.inverse(pose) {
+                Ok(solutions) => counts[i] = solutions.len(),
+                Err(error) => errors[i] = Some(error),
+            }
+            let _ = std::hint::black_box(Kr210.inverse_nearest(pose, &seed));
+            let _ = std::hint::black_box(Kr210.inverse_nearest_weighted(pose, &seed, &[2.0; 6]));
+            std::hint::black_box(Kr210::wrist_centre(pose));
         }
-        let _ = std::hint::black_box(Kr210.inverse_nearest(pose, &seed));
-        let _ = std::hint::black_box(Kr210.inverse_nearest_weighted(pose, &seed, &[2.0; 6]));
-        std::hint::black_box(Kr210::wrist_centre(pose));
-    }
-    let allocations = ALLOCATIONS.load(Ordering::Relaxed) - before;
+    });
     assert_eq!(allocations, 0, "allocations in the closed-form solver");
     assert!(counts[0] > 0 && counts[1] > 0, "{counts:?}");
     assert!(
