@@ -17,6 +17,7 @@ pub mod pose;
 pub mod rng;
 mod solutions;
 mod traits;
+pub mod trig;
 
 pub use chain::{Chain, JointCountMismatch};
 pub use description::{Convention, Description, Elementary, IkMode, Joint, JointKind, Limits};
