@@ -22,26 +22,26 @@ const TINY: f64 = 1.0 / 134_217_728.0; // 2⁻²⁷
 
 const TWO_OVER_PI: f64 = std::f64::consts::FRAC_2_PI;
 /// π/2 rounded to 33 significant bits: `n · PIO2_HIGH` is exact for |n| < 2²⁰.
-const PIO2_HIGH: f64 = 1.570_796_326_734_125_614_17;
+const PIO2_HIGH: f64 = 1.5707963267341256;
 /// π/2 − `PIO2_HIGH`.
-const PIO2_LOW: f64 = 6.077_100_506_506_192_249_32e-11;
+const PIO2_LOW: f64 = 6.077100506506192e-11;
 /// 1.5 · 2⁵²: adding and subtracting it rounds to the nearest integer (|value| < 2⁵¹).
 const ROUNDING_SHIFTER: f64 = 6_755_399_441_055_744.0;
 
 // sin r ≈ r + S1 r³ + S2 r⁵ + … + S6 r¹³ on [−π/4, π/4]
-const S1: f64 = -1.666_666_666_666_663_243_48e-1;
-const S2: f64 = 8.333_333_333_322_489_461_24e-3;
-const S3: f64 = -1.984_126_982_985_794_931_34e-4;
-const S4: f64 = 2.755_731_370_707_006_767_89e-6;
-const S5: f64 = -2.505_076_025_340_686_341_95e-8;
-const S6: f64 = 1.589_690_995_211_550_102_21e-10;
+const S1: f64 = -0.16666666666666632;
+const S2: f64 = 0.00833333333332249;
+const S3: f64 = -0.0001984126982985795;
+const S4: f64 = 2.7557313707070068e-6;
+const S5: f64 = -2.5050760253406863e-8;
+const S6: f64 = 1.58969099521155e-10;
 // cos r ≈ 1 − r²/2 + C1 r⁴ + C2 r⁶ + … + C6 r¹⁴ on [−π/4, π/4]
-const C1: f64 = 4.166_666_666_666_660_190_37e-2;
-const C2: f64 = -1.388_888_888_887_410_957_49e-3;
-const C3: f64 = 2.480_158_728_947_672_941_78e-5;
-const C4: f64 = -2.755_731_435_139_066_330_35e-7;
-const C5: f64 = 2.087_572_321_298_174_827_90e-9;
-const C6: f64 = -1.135_964_755_778_819_482_65e-11;
+const C1: f64 = 0.0416666666666666;
+const C2: f64 = -0.001388888888887411;
+const C3: f64 = 2.480158728947673e-5;
+const C4: f64 = -2.7557314351390663e-7;
+const C5: f64 = 2.087572321298175e-9;
+const C6: f64 = -1.1359647557788195e-11;
 
 /// `(sin x, cos x)` with one range reduction for both; within 1.1e-16 (absolute) of
 /// `f64::sin_cos` for |x| ≤ [`REDUCED_RANGE`], and `f64::sin_cos(x)` itself beyond.
