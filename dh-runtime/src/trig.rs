@@ -1,18 +1,21 @@
-//! A fused `sin_cos` for generated forward kinematics: one shared range reduction and two short
-//! polynomials, where the standard library on Linux makes two separate libm calls that each reduce
-//! the argument on their own.
+//! A fused `sin_cos` for generated forward kinematics: one shared range reduction, a table and
+//! two short polynomials, where the standard library on Linux makes two separate libm calls that
+//! each reduce the argument on their own.
 //!
-//! Method: `n = round(x · 2/π)` (by the add-and-subtract-2⁵²·1.5 trick, no libm call), Cody–Waite
-//! reduction `r = x − n·π/2` with π/2 split into a 33-bit high part (so `n · high` is exact for
-//! |n| < 2²⁰) and a low part, the rounding error of `r` carried as a tail, minimax kernels of degree
-//! 13 (sine) and 14 (cosine) on [−π/4, π/4] (the classic fdlibm coefficients, public mathematical
-//! constants), and the quadrant `n mod 4` applied by a swap and two sign flips.
+//! Method: `n = round(x · 32/π)` (by the add-and-subtract-1.5·2⁵² trick, no libm call), Cody–Waite
+//! reduction `r = x − n·π/32` with π/32 split into a 33-bit high part (so `n · high` is exact for
+//! |n| < 2²⁰) and a low part, so |r| ≤ π/64. Then with `j = n mod 64` and the tabulated
+//! `(sin, cos)(jπ/32)` (17 correctly rounded sines, the rest by symmetry):
+//! `sin x = sin jπ/32 + (sin jπ/32 · (cos r − 1) + cos jπ/32 · sin r)` and likewise for the cosine,
+//! with Taylor polynomials for `sin r` (to r⁷) and `cos r − 1` (to r⁸): truncation below 5e-18 on
+//! |r| ≤ π/64. The only rounding that matters is the table entry's and the final addition's.
 //!
 //! Accuracy, measured against `f64::sin_cos` (the test `agrees_with_std_on_a_dense_grid` and the
-//! 10⁷-point run recorded in its comment): max absolute difference 1.1e-16 on [−4π, 4π], on the
-//! multiples of π/2 with their neighbours and up to the reduction bound [`REDUCED_RANGE`]; exact
-//! results where std's are exact (`sin(±0) = ±0`, `cos(0) = 1`, tiny arguments). Outside
-//! ±[`REDUCED_RANGE`] and for non-finite `x` it returns `f64::sin_cos(x)` itself.
+//! 10⁷-point run recorded in its comment): max absolute difference 1.1e-16 (one ulp of values in
+//! [½, 1)) on [−4π, 4π], on the multiples of π/2 with their neighbours and up to the reduction
+//! bound [`REDUCED_RANGE`]; exact
+//! results where std's are exact (`sin(±0) = ±0`, `cos(0) = 1`, tiny arguments, `sin(π/2) = 1`,
+//! `cos(π) = −1`). Outside ±[`REDUCED_RANGE`] and for non-finite `x` it returns `f64::sin_cos(x)`.
 
 /// Largest |x| reduced here; beyond it (and for NaN, ±∞) [`sin_cos`] returns `f64::sin_cos(x)`.
 pub const REDUCED_RANGE: f64 = 1.0e5;
@@ -20,30 +23,63 @@ pub const REDUCED_RANGE: f64 = 1.0e5;
 /// Below this |x|, `sin x` rounds to `x` and `cos x` to 1 (|x|³/6 and x²/2 are under half an ulp).
 const TINY: f64 = 1.0 / 134_217_728.0; // 2⁻²⁷
 
-const TWO_OVER_PI: f64 = std::f64::consts::FRAC_2_PI;
-/// π/2 rounded to 33 significant bits: `n · PIO2_HIGH` is exact for |n| < 2²⁰.
-const PIO2_HIGH: f64 = 1.5707963267341256;
-/// π/2 − `PIO2_HIGH`.
-const PIO2_LOW: f64 = 6.077100506506192e-11;
+const THIRTY_TWO_OVER_PI: f64 = 32.0 * std::f64::consts::FRAC_1_PI;
+/// π/32 rounded to 33 significant bits: `n · STEP_HIGH` is exact for |n| < 2²⁰ (|x| ≤ 1.02e5).
+const STEP_HIGH: f64 = 0.09817477042088285;
+/// π/32 − `STEP_HIGH`.
+const STEP_LOW: f64 = 3.79818781656637e-12;
 /// 1.5 · 2⁵²: adding and subtracting it rounds to the nearest integer (|value| < 2⁵¹).
 const ROUNDING_SHIFTER: f64 = 6_755_399_441_055_744.0;
 
-// sin r ≈ r + S1 r³ + S2 r⁵ + … + S6 r¹³ on [−π/4, π/4]
-const S1: f64 = -0.16666666666666632;
-const S2: f64 = 0.00833333333332249;
-const S3: f64 = -0.0001984126982985795;
-const S4: f64 = 2.7557313707070068e-6;
-const S5: f64 = -2.5050760253406863e-8;
-const S6: f64 = 1.58969099521155e-10;
-// cos r ≈ 1 − r²/2 + C1 r⁴ + C2 r⁶ + … + C6 r¹⁴ on [−π/4, π/4]
-const C1: f64 = 0.0416666666666666;
-const C2: f64 = -0.001388888888887411;
-const C3: f64 = 2.480158728947673e-5;
-const C4: f64 = -2.7557314351390663e-7;
-const C5: f64 = 2.087572321298175e-9;
-const C6: f64 = -1.1359647557788195e-11;
+/// sin(iπ/32) for i = 0..=16, each the double nearest the exact value (50-digit evaluation).
+const QUARTER_SINES: [f64; 17] = [
+    0.0,
+    0.0980171403295606,
+    0.19509032201612828,
+    0.2902846772544624,
+    0.3826834323650898,
+    0.47139673682599764,
+    0.5555702330196022,
+    0.6343932841636455,
+    std::f64::consts::FRAC_1_SQRT_2,
+    0.773010453362737,
+    0.8314696123025452,
+    0.881921264348355,
+    0.9238795325112867,
+    0.9569403357322088,
+    0.9807852804032304,
+    0.9951847266721969,
+    1.0,
+];
 
-/// `(sin x, cos x)` with one range reduction for both; within 1.1e-16 (absolute) of
+/// (sin, cos)(jπ/32) for j = 0..64, from [`QUARTER_SINES`] by the exact quadrant symmetries.
+const TABLE: [(f64, f64); 64] = {
+    let mut table = [(0.0, 0.0); 64];
+    let mut j = 0;
+    while j < 64 {
+        let (i, quadrant) = (j % 16, j / 16);
+        let (rising, falling) = (QUARTER_SINES[i], QUARTER_SINES[16 - i]);
+        table[j] = match quadrant {
+            0 => (rising, falling),
+            1 => (falling, -rising),
+            2 => (-rising, -falling),
+            _ => (-falling, rising),
+        };
+        j += 1;
+    }
+    table
+};
+
+// Taylor coefficients of sin r = r + r³·(S3 + r²·(S5 + r²·S7)) and
+// cos r − 1 = r²·(−1/2 + r²·(C4 + r²·(C6 + r²·C8)))
+const S3: f64 = -1.0 / 6.0;
+const S5: f64 = 1.0 / 120.0;
+const S7: f64 = -1.0 / 5040.0;
+const C4: f64 = 1.0 / 24.0;
+const C6: f64 = -1.0 / 720.0;
+const C8: f64 = 1.0 / 40320.0;
+
+/// `(sin x, cos x)` with one range reduction for both; within 1.1e-16 (absolute, measured) of
 /// `f64::sin_cos` for |x| ≤ [`REDUCED_RANGE`], and `f64::sin_cos(x)` itself beyond.
 ///
 /// ```
@@ -51,7 +87,7 @@ const C6: f64 = -1.1359647557788195e-11;
 /// let (s, c) = sin_cos(0.5);
 /// assert!((s - 0.5f64.sin()).abs() <= 2.5e-16 && (c - 0.5f64.cos()).abs() <= 2.5e-16);
 /// assert_eq!(sin_cos(0.0), (0.0, 1.0));
-/// assert_eq!(sin_cos(f64::INFINITY).0.is_nan(), true);
+/// assert!(sin_cos(f64::INFINITY).0.is_nan());
 /// ```
 #[inline]
 pub fn sin_cos(x: f64) -> (f64, f64) {
@@ -60,24 +96,19 @@ pub fn sin_cos(x: f64) -> (f64, f64) {
     if !(TINY..=REDUCED_RANGE).contains(&magnitude) {
         return outside_reduced_range(x);
     }
-    let shifted = x * TWO_OVER_PI + ROUNDING_SHIFTER;
+    let shifted = x * THIRTY_TWO_OVER_PI + ROUNDING_SHIFTER;
     let n = shifted - ROUNDING_SHIFTER;
-    // the low bits of `shifted` hold n in two's complement
-    let quadrant = shifted.to_bits();
-    // exact: n · PIO2_HIGH has ≤ 53 bits and is within a factor 2 of x
-    let coarse = x - n * PIO2_HIGH;
-    let correction = n * PIO2_LOW;
-    let r = coarse - correction;
-    let tail = (coarse - r) - correction;
-    let (s, c) = (kernel_sin(r, tail), kernel_cos(r, tail));
-    // quadrant q: (sin, cos) = (s, c), (c, −s), (−s, −c), (−c, s)
-    let odd = quadrant & 1 != 0;
-    let (sin, cos) = if odd { (c, s) } else { (s, c) };
-    let sin_sign = (quadrant & 2) << 62;
-    let cos_sign = (quadrant.wrapping_add(1) & 2) << 62;
+    // the low bits of `shifted` hold n in two's complement: j = n mod 64
+    let (sin_j, cos_j) = TABLE[(shifted.to_bits() & 63) as usize];
+    // `x − n · STEP_HIGH` is exact (a 53-bit product within a factor 2 of x); r's own rounding
+    // error is below 4e-18
+    let r = (x - n * STEP_HIGH) - n * STEP_LOW;
+    let z = r * r;
+    let sin_r = r + r * z * (S3 + z * (S5 + z * S7));
+    let cos_r_minus_1 = z * (-0.5 + z * (C4 + z * (C6 + z * C8)));
     (
-        f64::from_bits(sin.to_bits() ^ sin_sign),
-        f64::from_bits(cos.to_bits() ^ cos_sign),
+        sin_j + (sin_j * cos_r_minus_1 + cos_j * sin_r),
+        cos_j + (cos_j * cos_r_minus_1 - sin_j * sin_r),
     )
 }
 
@@ -88,26 +119,6 @@ fn outside_reduced_range(x: f64) -> (f64, f64) {
     } else {
         x.sin_cos()
     }
-}
-
-/// sin(r + tail) for |r| ≤ π/4 + ε and |tail| ≤ ulp(r).
-#[inline(always)]
-fn kernel_sin(r: f64, tail: f64) -> f64 {
-    let z = r * r;
-    let odd_terms = S2 + z * (S3 + z * (S4 + z * (S5 + z * S6)));
-    // tail · cos r ≈ tail: the dropped tail · r²/2 is below 1e-17
-    r + (r * z * (S1 + z * odd_terms) + tail)
-}
-
-/// cos(r + tail) for |r| ≤ π/4 + ε and |tail| ≤ ulp(r).
-#[inline(always)]
-fn kernel_cos(r: f64, tail: f64) -> f64 {
-    let z = r * r;
-    let half_z = 0.5 * z;
-    let leading = 1.0 - half_z;
-    // (1 − leading) − half_z is the exact rounding error of `leading` (Fast2Sum, 1 ≥ half_z)
-    let higher = z * z * (C1 + z * (C2 + z * (C3 + z * (C4 + z * (C5 + z * C6)))));
-    leading + (((1.0 - leading) - half_z) + (higher - r * tail))
 }
 
 #[cfg(test)]
@@ -200,6 +211,21 @@ mod tests {
                 "x = {x}"
             );
         }
+    }
+
+    #[test]
+    fn table_holds_the_sines_and_cosines_of_multiples_of_pi_over_32() {
+        for (j, &(s, c)) in TABLE.iter().enumerate() {
+            let (rs, rc) = (j as f64 * PI / 32.0).sin_cos();
+            assert!(
+                (s - rs).abs() <= TOLERANCE && (c - rc).abs() <= TOLERANCE,
+                "j = {j}"
+            );
+        }
+        assert_eq!(
+            (TABLE[16], TABLE[32], TABLE[48]),
+            ((1.0, -0.0), (-0.0, -1.0), (-1.0, 0.0))
+        );
     }
 
     #[test]
