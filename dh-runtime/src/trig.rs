@@ -215,17 +215,18 @@ mod tests {
 
     #[test]
     fn table_holds_the_sines_and_cosines_of_multiples_of_pi_over_32() {
-        for (j, &(s, c)) in TABLE.iter().enumerate() {
-            let (rs, rc) = (j as f64 * PI / 32.0).sin_cos();
-            assert!(
-                (s - rs).abs() <= TOLERANCE && (c - rc).abs() <= TOLERANCE,
-                "j = {j}"
-            );
+        // iπ/32 ≤ π/2 keeps the reference's own argument rounding small
+        for (i, &sine) in QUARTER_SINES.iter().enumerate() {
+            let (rs, rc) = (i as f64 * PI / 32.0).sin_cos();
+            assert!((sine - rs).abs() <= TOLERANCE, "i = {i}");
+            assert_eq!(TABLE[i], (sine, QUARTER_SINES[16 - i]));
+            assert!((QUARTER_SINES[16 - i] - rc).abs() <= TOLERANCE, "i = {i}");
         }
-        assert_eq!(
-            (TABLE[16], TABLE[32], TABLE[48]),
-            ((1.0, -0.0), (-0.0, -1.0), (-1.0, 0.0))
-        );
+        // each quarter turn maps (sin, cos) to (cos, −sin), exactly
+        for j in 0..64 {
+            let (s, c) = TABLE[j];
+            assert_eq!(TABLE[(j + 16) % 64], (c, -s), "j = {j}");
+        }
     }
 
     #[test]
