@@ -143,7 +143,7 @@ fn description_constant_equals_the_yaml_file() {
 fn generated_source_is_readable_rust() {
     let source = Kr210::GENERATED_SOURCE;
     assert!(
-        source.contains("let (s23, c23) = (q[1] + q[2]).sin_cos();"),
+        source.contains("let (s23, c23) = ::dh_runtime::trig::sin_cos(q[1] + q[2]);"),
         "{source}"
     );
     assert!(source.contains("impl ::dh_runtime::ForwardKinematics<6> for Kr210"));

@@ -18,7 +18,10 @@ fn forward_parts(source: &str) -> &str {
 fn count(body: &str) -> OpCounts {
     let code = &body[body.find('{').expect("body")..];
     OpCounts {
-        sin_cos: code.matches(".sin_cos()").count()
+        // the emitted trigonometry (also `trig::sin_cos(x).0` where only the sine is used), and
+        // std's calls in case any slip in
+        sin_cos: code.matches("::dh_runtime::trig::sin_cos(").count()
+            + code.matches(".sin_cos()").count()
             + code.matches(".sin()").count()
             + code.matches(".cos()").count(),
         multiplications: code.matches(" * ").count(),

@@ -38,7 +38,7 @@ struct Emitter<'a> {
 /// Where the sines and cosines of the angles come from.
 #[derive(Clone, Copy, PartialEq, Eq)]
 enum Trig {
-    /// One `sin_cos` per angle of `q: &[f64; N]`.
+    /// One `dh_runtime::trig::sin_cos` per angle of `q: &[f64; N]`.
     FromJoints,
     /// Angle-addition products of the joints' given `sin_cos: &[(f64, f64); N]` (no trigonometry).
     Given,
@@ -139,11 +139,14 @@ impl Emitter<'_> {
             if trig == Trig::Given {
                 out.extend(given.statements(angle, &s, &c));
             } else {
+                // one shared range reduction for both (std's `sin_cos` is two libm calls); when only
+                // one is used, inlining drops the other kernel
                 let argument = angle_expression(angle);
+                let sin_cos = quote! { ::dh_runtime::trig::sin_cos(#argument) };
                 out.extend(match (sin, cos) {
-                    (true, true) => quote! { let (#s, #c) = #argument.sin_cos(); },
-                    (true, false) => quote! { let #s = #argument.sin(); },
-                    _ => quote! { let #c = #argument.cos(); },
+                    (true, true) => quote! { let (#s, #c) = #sin_cos; },
+                    (true, false) => quote! { let #s = #sin_cos.0; },
+                    _ => quote! { let #c = #sin_cos.1; },
                 });
             }
             self.trig.insert(n, (s, c));
@@ -305,11 +308,7 @@ fn angle_expression(angle: &Angle) -> TokenStream {
             quote! { + #offset }
         });
     }
-    if angle.terms.len() == 1 && angle.offset == 0.0 && angle.terms[0].1 == 1 {
-        out
-    } else {
-        quote! { (#out) }
-    }
+    out
 }
 
 /// `1`, `23` (q2 + q3), `2m3` (q2 − q3), `1o` (q1 plus a constant): the suffix of `s`/`c` names.

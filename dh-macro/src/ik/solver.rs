@@ -250,7 +250,7 @@ fn arm_branches(
             }
             ::dh_runtime::ik::subproblems::Harmonic::Degenerate if #d.abs() <= #singular_distance => {
                 // Wrist centre on axis 1: any q1 works; keep the seed and its half-turn.
-                let (s, c) = ::dh_runtime::ik::angles::wrap(seed[0]).sin_cos();
+                let (s, c) = ::dh_runtime::trig::sin_cos(::dh_runtime::ik::angles::wrap(seed[0]));
                 shoulders = [(c, s), (-c, -s)];
                 shoulder_singular = true;
                 2
@@ -402,7 +402,7 @@ fn arm_branches(
                 } else {
                     // Wrist centre on axis 2: q2 does not move it; keep the seed.
                     let kept = ::dh_runtime::ik::angles::wrap(seed[1]);
-                    let (s, c) = kept.sin_cos();
+                    let (s, c) = ::dh_runtime::trig::sin_cos(kept);
                     (kept, c, s)
                 };
                 let cos_sum = #cos_sum;
@@ -527,7 +527,7 @@ fn wrist_branches(arm: &SphericalWristArm) -> TokenStream {
         let (q4, c4, s4) = if singular {
             // Wrapped first, so that the angle and its sine and cosine agree for any seed.
             let kept = ::dh_runtime::ik::angles::wrap(seed4);
-            let (s, c) = kept.sin_cos();
+            let (s, c) = ::dh_runtime::trig::sin_cos(kept);
             (kept, c, s)
         } else {
             #joint4

@@ -2,8 +2,9 @@
 //! emitted tokens themselves, not only the graph they were printed from.
 //!
 //! It understands exactly the emitted subset — `let` of a value or of a `(sin, cos)` pair, `f64`
-//! literals, names, `q[i]`, `+ - *`, unary `-`, parentheses, `.sin()`, `.cos()`, `.sin_cos()` — and
-//! evaluates it with Rust's own operator grouping (syn parses it as rustc does) and f64 arithmetic.
+//! literals, names, `q[i]`, `+ - *`, unary `-`, parentheses, `::dh_runtime::trig::sin_cos(x)` and
+//! its `.0` / `.1`, and std's `.sin()`, `.cos()`, `.sin_cos()` — and evaluates it with Rust's own
+//! operator grouping (syn parses it as rustc does), f64 arithmetic and the same trigonometry.
 
 use std::collections::HashMap;
 
@@ -85,13 +86,9 @@ impl Machine<'_> {
                 self.values.insert(name.ident.to_string(), value);
             }
             syn::Pat::Tuple(pair) if pair.elems.len() == 2 => {
-                let syn::Expr::MethodCall(call) = &*init.expr else {
-                    return Err(unsupported("a tuple `let` that is not `.sin_cos()`"));
-                };
-                if call.method != "sin_cos" || !call.args.is_empty() {
-                    return Err(unsupported("a tuple `let` that is not `.sin_cos()`"));
-                }
-                let (s, c) = self.eval(&call.receiver)?.sin_cos();
+                let (s, c) = self.sin_cos(&init.expr)?.ok_or_else(|| {
+                    unsupported("a tuple `let` that is not `trig::sin_cos(x)` or `.sin_cos()`")
+                })?;
                 for (pattern, value) in pair.elems.iter().zip([s, c]) {
                     let syn::Pat::Ident(name) = pattern else {
                         return Err(unsupported("a tuple pattern that is not two names"));
@@ -104,8 +101,32 @@ impl Machine<'_> {
         Ok(())
     }
 
+    /// `(sin x, cos x)` when `expression` is `::dh_runtime::trig::sin_cos(x)` (evaluated by that
+    /// very function) or std's `x.sin_cos()`; `None` for anything else.
+    fn sin_cos(&self, expression: &syn::Expr) -> Result<Option<(f64, f64)>, String> {
+        match expression {
+            syn::Expr::Call(call) if call.args.len() == 1 && is_trig_sin_cos(&call.func) => {
+                Ok(Some(dh_runtime::trig::sin_cos(self.eval(&call.args[0])?)))
+            }
+            syn::Expr::MethodCall(call) if call.method == "sin_cos" && call.args.is_empty() => {
+                Ok(Some(self.eval(&call.receiver)?.sin_cos()))
+            }
+            _ => Ok(None),
+        }
+    }
+
     fn eval(&self, expression: &syn::Expr) -> Result<f64, String> {
         match expression {
+            syn::Expr::Field(field) => {
+                let pair = self
+                    .sin_cos(&field.base)?
+                    .ok_or_else(|| unsupported("a field of something other than a `sin_cos`"))?;
+                match &field.member {
+                    syn::Member::Unnamed(i) if i.index == 0 => Ok(pair.0),
+                    syn::Member::Unnamed(i) if i.index == 1 => Ok(pair.1),
+                    _ => Err(unsupported("a `sin_cos` field other than `.0` or `.1`")),
+                }
+            }
             syn::Expr::Lit(literal) => match &literal.lit {
                 syn::Lit::Float(f) => f.base10_parse::<f64>().map_err(|e| e.to_string()),
                 syn::Lit::Int(i) => i.base10_parse::<f64>().map_err(|e| e.to_string()),
@@ -163,6 +184,20 @@ impl Machine<'_> {
     }
 }
 
+/// Whether `function` is the path `::dh_runtime::trig::sin_cos`.
+fn is_trig_sin_cos(function: &syn::Expr) -> bool {
+    let syn::Expr::Path(path) = function else {
+        return false;
+    };
+    let segments: Vec<String> = path
+        .path
+        .segments
+        .iter()
+        .map(|s| s.ident.to_string())
+        .collect();
+    path.path.leading_colon.is_some() && segments == ["dh_runtime", "trig", "sin_cos"]
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -185,6 +220,43 @@ mod tests {
         let out = compiled.run(&q).unwrap();
         assert_eq!(out[0][0][0], t0 - 1.0 - 2.0);
         assert_eq!(out[0][0][1], -(t0 + 1.0) * 3.0);
+    }
+
+    #[test]
+    fn evaluates_the_runtime_sin_cos_and_its_fields() {
+        let statements = quote! {
+            let (s1, c1) = ::dh_runtime::trig::sin_cos(q[0] + q[1]);
+            let s2 = ::dh_runtime::trig::sin_cos(q[1]).0;
+            let c3 = ::dh_runtime::trig::sin_cos(2.0 * q[0]).1;
+        };
+        let entries: [TokenStream; 12] = std::array::from_fn(|n| match n {
+            0 => quote! { s1 },
+            1 => quote! { c1 },
+            2 => quote! { s2 },
+            3 => quote! { c3 },
+            _ => quote! { 0.0 },
+        });
+        let compiled = Compiled::new(&statements, &[entries]).unwrap();
+        let q = [0.25_f64, 4.0];
+        let run = compiled.run(&q).unwrap()[0][0];
+        let (s1, c1) = dh_runtime::trig::sin_cos(q[0] + q[1]);
+        assert_eq!(
+            run,
+            [
+                s1,
+                c1,
+                dh_runtime::trig::sin_cos(q[1]).0,
+                dh_runtime::trig::sin_cos(0.5).1
+            ]
+        );
+        let other_path = quote! { let (s, c) = ::other::sin_cos(q[0]); };
+        assert!(
+            Compiled::new(&other_path, &[std::array::from_fn(|_| quote! { 0.0 })])
+                .unwrap()
+                .run(&q)
+                .unwrap_err()
+                .contains("tuple")
+        );
     }
 
     #[test]

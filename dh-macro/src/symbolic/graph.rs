@@ -298,7 +298,11 @@ impl Graph {
     /// The values of all nodes at joint values `q`, evaluated exactly as the emitted code does.
     #[cfg(test)]
     pub fn eval(&self, q: &[f64]) -> Vec<f64> {
-        let trig: Vec<(f64, f64)> = self.angles.iter().map(|a| a.eval(q).sin_cos()).collect();
+        let trig: Vec<(f64, f64)> = self
+            .angles
+            .iter()
+            .map(|a| dh_runtime::trig::sin_cos(a.eval(q)))
+            .collect();
         let mut values: Vec<f64> = Vec::with_capacity(self.nodes.len());
         for node in &self.nodes {
             let v = |id: &NodeId| values[id.0 as usize];
