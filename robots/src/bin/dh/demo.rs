@@ -63,7 +63,7 @@ pub fn run(out: &Path) -> Result<ExitCode, CliError> {
             Err(e) => failures.push(format!("pose {i} (all solutions): {e}")),
         }
         let (position_error, orientation_error) =
-            output::pose_error(&robot.forward(&current)?, &waypoint.pose);
+            dh_runtime::pose::pose_error(&robot.forward(&current)?, &waypoint.pose);
         let wrist_error = match (
             robot.wrist_centre_at(&current)?,
             robot.wrist_centre(&waypoint.pose),

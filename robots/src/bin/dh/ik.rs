@@ -52,7 +52,8 @@ struct Row {
 }
 
 fn row(robot: &dyn Robot, q: Vec<f64>, pose: &Isometry3<f64>) -> Result<Row, CliError> {
-    let (position_error, orientation_error) = output::pose_error(&robot.forward(&q)?, pose);
+    let (position_error, orientation_error) =
+        dh_runtime::pose::pose_error(&robot.forward(&q)?, pose);
     Ok(Row {
         branch: robot.branch(&q)?,
         q,

@@ -43,39 +43,29 @@ impl AngleUnit {
 
 /// Joint values as given (revolute ones in `unit`), converted to radians and metres.
 pub fn joints_from_unit(robot: &dyn Robot, q: &[f64], unit: AngleUnit) -> Vec<f64> {
-    robot
-        .description()
-        .joints
-        .iter()
-        .zip(q)
-        .map(|(joint, &v)| match joint.kind {
-            JointKind::Revolute => unit.to_radians(v),
-            JointKind::Prismatic => v,
-        })
-        .chain(q.iter().skip(robot.dof()).copied())
-        .collect()
+    map_revolute(robot, q, |v| unit.to_radians(v))
 }
 
 /// Joint values in radians and metres, revolute ones converted to `unit`.
 pub fn joints_to_unit(robot: &dyn Robot, q: &[f64], unit: AngleUnit) -> Vec<f64> {
-    robot
+    map_revolute(robot, q, |v| unit.in_unit(v))
+}
+
+/// `q` with `convert` applied to the revolute joints' values; prismatic values, and any values
+/// beyond the robot's joints (left for the caller's length check), pass unchanged.
+fn map_revolute(robot: &dyn Robot, q: &[f64], convert: impl Fn(f64) -> f64) -> Vec<f64> {
+    let kinds = robot
         .description()
         .joints
         .iter()
-        .zip(q)
-        .map(|(joint, &v)| match joint.kind {
-            JointKind::Revolute => unit.in_unit(v),
-            JointKind::Prismatic => v,
+        .map(|joint| Some(joint.kind));
+    q.iter()
+        .zip(kinds.chain(std::iter::repeat(None)))
+        .map(|(&v, kind)| match kind {
+            Some(JointKind::Revolute) => convert(v),
+            _ => v,
         })
         .collect()
-}
-
-/// How far `actual` is from `wanted`: position (metres) and orientation (the angle of the rotation
-/// between them, radians).
-pub fn pose_error(actual: &Isometry3<f64>, wanted: &Isometry3<f64>) -> (f64, f64) {
-    let position = (actual.translation.vector - wanted.translation.vector).norm();
-    let orientation = actual.rotation.angle_to(&wanted.rotation);
-    (position, orientation)
 }
 
 /// The pose as text: position, quaternion (x y z w), roll/pitch/yaw and the 4×4 matrix.

@@ -75,7 +75,7 @@ pub fn run(
                 solve_time += start.elapsed();
                 result.map_err(|e| e.to_string())?;
                 let reached = robot.forward(&solution).map_err(|e| e.to_string())?;
-                Ok(output::pose_error(&reached, &pose))
+                Ok(dh_runtime::pose::pose_error(&reached, &pose))
             });
         let _ = write!(csv, "{number}");
         match result {
