@@ -3,23 +3,10 @@
 use std::borrow::Cow;
 use std::f64::consts::{FRAC_PI_2, PI};
 
-use dh_runtime::{Convention, Description, Elementary, IkMode, Joint, JointKind, Limits};
+use dh_runtime::{Convention, Description, Elementary, IkMode, Joint, JointKind};
 
 fn revolute(alpha: f64, a: f64, d: f64, theta: f64, limit: f64) -> Joint {
-    Joint {
-        name: Cow::Borrowed("joint"),
-        kind: JointKind::Revolute,
-        alpha,
-        a,
-        d,
-        theta,
-        sign: 1.0,
-        limits: Some(Limits {
-            lower: -limit,
-            upper: limit,
-        }),
-        velocity: None,
-    }
+    Joint::revolute("joint", alpha, a, d, theta).with_limits(-limit, limit)
 }
 
 /// The KR210 of the write-up (modified convention, URDF gripper correction in the tool).

@@ -81,6 +81,35 @@ pub struct Joint {
 }
 
 impl Joint {
+    /// A revolute row `theta = q + theta`, named `name`, without limits or velocity.
+    ///
+    /// ```
+    /// use dh_runtime::{Joint, JointKind, Limits};
+    /// let j = Joint::revolute("joint_2", -std::f64::consts::FRAC_PI_2, 0.35, 0.0, 0.0)
+    ///     .with_limits(-0.5, 1.5);
+    /// assert_eq!(j.kind, JointKind::Revolute);
+    /// assert_eq!(j.limits, Some(Limits { lower: -0.5, upper: 1.5 }));
+    /// ```
+    pub const fn revolute(name: &'static str, alpha: f64, a: f64, d: f64, theta: f64) -> Joint {
+        Joint {
+            name: Cow::Borrowed(name),
+            kind: JointKind::Revolute,
+            alpha,
+            a,
+            d,
+            theta,
+            sign: 1.0,
+            limits: None,
+            velocity: None,
+        }
+    }
+
+    /// This joint with limits `[lower, upper]`.
+    pub const fn with_limits(mut self, lower: f64, upper: f64) -> Joint {
+        self.limits = Some(Limits { lower, upper });
+        self
+    }
+
     /// The DH parameters `(alpha, a, d, theta)` of this row at joint value `q`.
     pub fn parameters(&self, q: f64) -> (f64, f64, f64, f64) {
         match self.kind {

@@ -6,26 +6,13 @@ use std::f64::consts::FRAC_PI_2 as H;
 use nalgebra::Isometry3;
 
 use super::analyse;
+use crate::pose::pose_error;
 use crate::rng::SplitMix64;
-use crate::{
-    Chain, Convention, Description, Elementary, IkError, IkMode, Joint, JointKind, Limits,
-};
+use crate::{check, Chain, Convention, Description, Elementary, IkError, IkMode, Joint};
 
 fn row(alpha: f64, a: f64, d: f64, theta: f64, limits_deg: (f64, f64)) -> Joint {
-    Joint {
-        name: Cow::Borrowed("joint"),
-        kind: JointKind::Revolute,
-        alpha,
-        a,
-        d,
-        theta,
-        sign: 1.0,
-        limits: Some(Limits {
-            lower: limits_deg.0.to_radians(),
-            upper: limits_deg.1.to_radians(),
-        }),
-        velocity: None,
-    }
+    Joint::revolute("joint", alpha, a, d, theta)
+        .with_limits(limits_deg.0.to_radians(), limits_deg.1.to_radians())
 }
 
 fn kr210() -> Description {
@@ -50,18 +37,6 @@ fn kr210() -> Description {
     }
 }
 
-fn random_joints(description: &Description, rng: &mut SplitMix64) -> [f64; 6] {
-    std::array::from_fn(|i| {
-        let limits = description.joints[i].limits.unwrap();
-        rng.uniform(limits.lower, limits.upper)
-    })
-}
-
-fn pose_distance(a: &Isometry3<f64>, b: &Isometry3<f64>) -> (f64, f64) {
-    let position = (a.translation.vector - b.translation.vector).norm();
-    (position, a.rotation.angle_to(&b.rotation))
-}
-
 #[test]
 fn kr210_is_ortho_parallel_with_a_spherical_wrist() {
     let arm = analyse(&kr210()).unwrap();
@@ -84,7 +59,7 @@ fn kr210_round_trip_against_the_chain() {
     let forward = |q: &[f64; 6]| chain.end_pose(q).unwrap();
     let mut rng = SplitMix64::new(7);
     for _ in 0..2000 {
-        let source = random_joints(&description, &mut rng);
+        let source = check::random_joints::<6>(&chain, &mut rng).unwrap();
         if source[4].sin().abs() < 1e-6 {
             continue;
         }
@@ -98,7 +73,7 @@ fn kr210_round_trip_against_the_chain() {
             .any(|q| q.iter().zip(&source).all(|(a, b)| (a - b).abs() < 1e-9));
         assert!(found, "{source:?} not among {solutions:?}");
         for q in &solutions {
-            let (position, angle) = pose_distance(&forward(q), &pose);
+            let (position, angle) = pose_error(&forward(q), &pose);
             assert!(
                 position < 1e-12 && angle < 1e-12,
                 "{q:?}: {position:e} m, {angle:e} rad"
@@ -123,7 +98,7 @@ fn kr210_wrist_singularity_keeps_the_seed() {
         .unwrap();
     assert!((nearest[3] - 0.7).abs() < 1e-12, "{nearest:?}");
     assert!((nearest[3] + nearest[5] - 1.5).abs() < 1e-9, "{nearest:?}");
-    let (position, angle) = pose_distance(&forward(&nearest), &pose);
+    let (position, angle) = pose_error(&forward(&nearest), &pose);
     assert!(position < 1e-12 && angle < 1e-12);
 }
 
