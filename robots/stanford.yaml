@@ -4,7 +4,7 @@
 # Checked (offline): at q = 0 (boom retracted to zero) the tool is at (0, 0.154, 0.675), z pointing up.
 name: Stanford arm
 convention: standard
-ik: numeric
+ik: closed
 joints:   # base to tip; alpha/a are alpha_i/a_i in the standard convention
   - { name: joint_1, alpha: -pi/2, a: 0, d: 0.412, theta: q1,    limits: [-170deg, 170deg] }
   - { name: joint_2, alpha: pi/2,  a: 0, d: 0.154, theta: q2,    limits: [-170deg, 170deg] }

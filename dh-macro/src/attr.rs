@@ -1,38 +1,101 @@
-//! Reading `#[dh(file = "...")]` and checking the item the derive is on.
+//! Reading `#[dh(file = "...")]` (or `#[dh(urdf = "...", base = "...", tip = "...")]`) and checking
+//! the item the derive is on.
 //!
 //! Every independent problem is collected (as serde_derive's `Ctxt` does) and reported together, each
 //! on the span of the part that is wrong: the `enum` keyword, the fields, the generics, the attribute,
 //! the key or the value.
 
+use dh_runtime::loader::suggest::closest;
 use syn::punctuated::Punctuated;
 use syn::spanned::Spanned;
 use syn::{Data, DeriveInput, Expr, Fields, Lit, Meta, Token};
 
 /// The keys `#[dh(...)]` accepts.
-const KEYS: &[&str] = &["file"];
+const KEYS: &[&str] = &["file", "urdf", "base", "tip"];
 
 /// What the attribute should look like, quoted in messages.
-const EXPECTED_ATTRIBUTE: &str = "expected `#[dh(file = \"robot.yaml\")]`";
+const EXPECTED_ATTRIBUTE: &str = "expected `#[dh(file = \"robot.yaml\")]` or `#[dh(urdf = \"robot.urdf\", base = \"base_link\", tip = \"tool0\")]`";
+
+/// Which kind of file describes the robot.
+pub enum Source {
+    /// `file = "robot.yaml"`: the project's YAML format.
+    Yaml,
+    /// `urdf = "robot.urdf"`: a chain of a URDF, from `base` (default: the root link) to `tip`
+    /// (default: the only leaf).
+    Urdf {
+        /// The `base = "..."` literal.
+        base: Option<syn::LitStr>,
+        /// The `tip = "..."` literal.
+        tip: Option<syn::LitStr>,
+    },
+}
 
 /// The parsed `#[dh(...)]` attribute.
 pub struct DhAttr {
-    /// The `file = "..."` literal; errors about the file are attached to its span.
+    /// The `file = "..."` or `urdf = "..."` literal; errors about the file are attached to its span.
     pub file: syn::LitStr,
+    /// What the file is.
+    pub source: Source,
 }
 
-/// Checks that `input` is a plain unit struct and reads its single `#[dh(file = "...")]` attribute.
+/// Checks that `input` is a plain unit struct and reads its `#[dh(...)]` attribute.
 ///
 /// All problems found are returned together, combined into one [`syn::Error`].
 pub fn parse(input: &DeriveInput) -> Result<DhAttr, syn::Error> {
     let mut errors = Errors::default();
     check_shape(input, &mut errors);
-    let file = read_attributes(input, &mut errors);
+    let keys = read_attributes(input, &mut errors);
+    let attr = combine(keys, &mut errors);
     errors.finish()?;
-    match file {
-        Some(file) => Ok(DhAttr { file }),
-        // `read_attributes` reports a missing `file`, so this is unreachable in practice; a typed
-        // error keeps it a compile error rather than a panic.
-        None => Err(syn::Error::new_spanned(&input.ident, EXPECTED_ATTRIBUTE)),
+    // `read_attributes` and `combine` report a missing file, so this is unreachable in practice;
+    // a typed error keeps it a compile error rather than a panic.
+    attr.ok_or_else(|| syn::Error::new_spanned(&input.ident, EXPECTED_ATTRIBUTE))
+}
+
+/// The keys given, each at most once.
+#[derive(Default)]
+struct Keys {
+    file: Option<(syn::Path, syn::LitStr)>,
+    urdf: Option<(syn::Path, syn::LitStr)>,
+    base: Option<(syn::Path, syn::LitStr)>,
+    tip: Option<(syn::Path, syn::LitStr)>,
+}
+
+/// Checks that the keys fit together: `file` or `urdf`, not both; `base` and `tip` only with `urdf`.
+fn combine(keys: Keys, errors: &mut Errors) -> Option<DhAttr> {
+    if let (Some(_), Some((urdf_key, _))) = (&keys.file, &keys.urdf) {
+        errors.push(syn::Error::new_spanned(
+            urdf_key,
+            "`file` and `urdf` are mutually exclusive: give the robot's YAML file (`file = \"...\"`) \
+             or its URDF (`urdf = \"...\"`), not both",
+        ));
+        return None;
+    }
+    if keys.urdf.is_none() {
+        for (key, _) in keys.base.iter().chain(&keys.tip) {
+            let name = key.get_ident().map(ToString::to_string).unwrap_or_default();
+            errors.push(syn::Error::new_spanned(
+                key,
+                format!(
+                    "`{name}` names a link of a URDF and goes with `urdf = \"robot.urdf\"`; a YAML \
+                     description (`file = \"...\"`) has no links"
+                ),
+            ));
+        }
+    }
+    match (keys.file, keys.urdf) {
+        (Some((_, file)), None) => Some(DhAttr {
+            file,
+            source: Source::Yaml,
+        }),
+        (None, Some((_, file))) => Some(DhAttr {
+            file,
+            source: Source::Urdf {
+                base: keys.base.map(|(_, literal)| literal),
+                tip: keys.tip.map(|(_, literal)| literal),
+            },
+        }),
+        _ => None,
     }
 }
 
@@ -93,9 +156,9 @@ fn check_shape(input: &DeriveInput, errors: &mut Errors) {
     }
 }
 
-/// Reads every `#[dh(...)]` attribute and returns the one `file = "..."` literal, if there is exactly one.
-fn read_attributes(input: &DeriveInput, errors: &mut Errors) -> Option<syn::LitStr> {
-    let mut file: Option<syn::LitStr> = None;
+/// Reads every `#[dh(...)]` attribute and returns the keys it gives.
+fn read_attributes(input: &DeriveInput, errors: &mut Errors) -> Keys {
+    let mut keys = Keys::default();
     let mut seen_attribute = false;
     for attr in input.attrs.iter().filter(|attr| attr.path().is_ident("dh")) {
         seen_attribute = true;
@@ -126,15 +189,21 @@ fn read_attributes(input: &DeriveInput, errors: &mut Errors) -> Option<syn::LitS
             ));
         }
         for item in &items {
-            match read_file_key(item) {
-                Ok(literal) => {
-                    if file.is_some() {
+            match read_key(item) {
+                Ok((name, literal)) => {
+                    let slot = match name {
+                        "file" => &mut keys.file,
+                        "urdf" => &mut keys.urdf,
+                        "base" => &mut keys.base,
+                        _ => &mut keys.tip,
+                    };
+                    if slot.is_some() {
                         errors.push(syn::Error::new_spanned(
                             item,
-                            "`file` is given twice; keep one `#[dh(file = \"...\")]`",
+                            format!("`{name}` is given twice; keep one `{name} = \"...\"`"),
                         ));
                     } else {
-                        file = Some(literal);
+                        *slot = Some((item.path().clone(), literal));
                     }
                 }
                 Err(error) => errors.push(error),
@@ -150,23 +219,24 @@ fn read_attributes(input: &DeriveInput, errors: &mut Errors) -> Option<syn::LitS
                 input.ident
             ),
         ));
+    } else if keys.file.is_none() && keys.urdf.is_none() && errors.0.is_none() {
+        errors.push(syn::Error::new_spanned(
+            &input.ident,
+            format!("missing the robot's description file: {EXPECTED_ATTRIBUTE}"),
+        ));
     }
-    file
+    keys
 }
 
-/// One item of `#[dh(...)]`: must be `file = "literal"`.
-fn read_file_key(item: &Meta) -> Result<syn::LitStr, syn::Error> {
+/// One item of `#[dh(...)]`: one of [`KEYS`] `= "literal"`.
+fn read_key(item: &Meta) -> Result<(&'static str, syn::LitStr), syn::Error> {
     let key = item.path();
-    if !key.is_ident("file") {
+    let Some(name) = KEYS.iter().copied().find(|k| key.is_ident(k)) else {
         let found = key
             .get_ident()
             .map(ToString::to_string)
             .unwrap_or_else(|| render_tokens(key));
-        // With a likely typo the suggestion says it all, unless there are other keys to list too.
-        let message = match closest_key(&found) {
-            Some(close) if KEYS.len() == 1 => {
-                format!("unknown key `{found}` in `#[dh(...)]`; did you mean `{close}`?")
-            }
+        let message = match closest(&found, KEYS) {
             Some(close) => format!(
                 "unknown key `{found}` in `#[dh(...)]`; did you mean `{close}`? expected {}",
                 expected_keys()
@@ -177,24 +247,35 @@ fn read_file_key(item: &Meta) -> Result<syn::LitStr, syn::Error> {
             ),
         };
         return Err(syn::Error::new_spanned(key, message));
-    }
+    };
+    let example = match name {
+        "file" => "file = \"robot.yaml\"",
+        "urdf" => "urdf = \"robot.urdf\"",
+        "base" => "base = \"base_link\"",
+        _ => "tip = \"tool0\"",
+    };
     match item {
         Meta::NameValue(name_value) => match &name_value.value {
             Expr::Lit(syn::ExprLit {
                 lit: Lit::Str(literal),
                 ..
-            }) => Ok(literal.clone()),
+            }) => Ok((name, literal.clone())),
             value => Err(syn::Error::new_spanned(
                 value,
                 format!(
-                    "expected a string literal path like `file = \"robot.yaml\"`, found `{}`",
+                    "expected a string literal like `{example}`, found `{}`",
                     render_tokens(value)
                 ),
             )),
         },
         Meta::Path(_) | Meta::List(_) => Err(syn::Error::new_spanned(
             item,
-            "`file` needs a value: write `file = \"robot.yaml\"`, a path relative to the crate's Cargo.toml",
+            match name {
+                "file" | "urdf" => format!(
+                    "`{name}` needs a value: write `{example}`, a path relative to the crate's Cargo.toml"
+                ),
+                _ => format!("`{name}` needs a value: write `{example}`, a link of the URDF"),
+            },
         )),
     }
 }
@@ -206,39 +287,6 @@ fn expected_keys() -> String {
         [one] => one.clone(),
         many => format!("one of {}", many.join(", ")),
     }
-}
-
-/// The accepted key nearest to `found`, if it is close enough to be a likely typo.
-fn closest_key(found: &str) -> Option<&'static str> {
-    KEYS.iter()
-        .map(|key| (edit_distance(found, key), *key))
-        .filter(|(distance, key)| *distance <= key.len().div_ceil(2).max(1))
-        .min_by_key(|(distance, _)| *distance)
-        .map(|(_, key)| key)
-}
-
-/// Levenshtein distance over chars, with adjacent transpositions counting one (optimal string alignment).
-pub(crate) fn edit_distance(a: &str, b: &str) -> usize {
-    let a: Vec<char> = a.chars().collect();
-    let b: Vec<char> = b.chars().collect();
-    // rows[i][j]: distance between a[..i] and b[..j]; only three rows are live.
-    let mut before: Vec<usize> = vec![0; b.len() + 1];
-    let mut previous: Vec<usize> = (0..=b.len()).collect();
-    let mut current: Vec<usize> = vec![0; b.len() + 1];
-    for i in 1..=a.len() {
-        current[0] = i;
-        for j in 1..=b.len() {
-            let substitution = previous[j - 1] + usize::from(a[i - 1] != b[j - 1]);
-            let mut best = substitution.min(previous[j] + 1).min(current[j - 1] + 1);
-            if i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1] {
-                best = best.min(before[j - 2] + 1);
-            }
-            current[j] = best;
-        }
-        std::mem::swap(&mut before, &mut previous);
-        std::mem::swap(&mut previous, &mut current);
-    }
-    previous[b.len()]
 }
 
 /// `#[dh = "x"]` as the user wrote it, for messages.
@@ -321,7 +369,10 @@ mod tests {
             "{message}"
         );
         let message = parse_str("#[dh(robot = \"a\")] struct A;").unwrap_err();
-        assert!(message.ends_with("expected `file`"), "{message}");
+        assert!(
+            message.ends_with("expected one of `file`, `urdf`, `base`, `tip`"),
+            "{message}"
+        );
     }
 
     #[test]
@@ -336,11 +387,43 @@ mod tests {
     }
 
     #[test]
-    fn edit_distance_counts_typos() {
-        assert_eq!(edit_distance("file", "file"), 0);
-        assert_eq!(edit_distance("fiel", "file"), 1);
-        assert_eq!(edit_distance("fil", "file"), 1);
-        assert_eq!(edit_distance("path", "file"), 4);
-        assert_eq!(edit_distance("", "file"), 4);
+    fn accepts_a_urdf_with_base_and_tip() {
+        let input: DeriveInput = syn::parse_str(
+            "#[dh(urdf = \"kr210.urdf\", base = \"base_link\", tip = \"gripper_link\")] struct K;",
+        )
+        .unwrap();
+        let attr = parse(&input).ok().unwrap();
+        assert_eq!(attr.file.value(), "kr210.urdf");
+        match attr.source {
+            Source::Urdf { base, tip } => {
+                assert_eq!(base.unwrap().value(), "base_link");
+                assert_eq!(tip.unwrap().value(), "gripper_link");
+            }
+            Source::Yaml => panic!("a URDF source"),
+        }
+        assert_eq!(
+            parse_str("#[dh(urdf = \"a.urdf\")] struct A;").unwrap(),
+            "a.urdf"
+        );
+    }
+
+    #[test]
+    fn file_and_urdf_exclude_each_other_and_links_need_a_urdf() {
+        let message =
+            parse_str("#[dh(file = \"a.yaml\", urdf = \"a.urdf\")] struct A;").unwrap_err();
+        assert!(message.contains("mutually exclusive"), "{message}");
+        let message = parse_str("#[dh(file = \"a.yaml\", tip = \"tool0\")] struct A;").unwrap_err();
+        assert!(
+            message.contains("`tip` names a link of a URDF"),
+            "{message}"
+        );
+        let message = parse_str("#[dh(base = \"b\")] struct A;").unwrap_err();
+        assert!(message.contains("`base` names a link"), "{message}");
+        assert!(
+            message.contains("missing the robot's description file"),
+            "{message}"
+        );
+        let message = parse_str("#[dh(urdf = \"a\", tip)] struct A;").unwrap_err();
+        assert!(message.contains("`tip` needs a value"), "{message}");
     }
 }

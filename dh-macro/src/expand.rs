@@ -22,7 +22,7 @@ fn try_derive(input: &syn::DeriveInput) -> Result<TokenStream, syn::Error> {
     let attr = attr::parse(input)?;
     let loaded = input::load(&attr)?;
     let on_file = |message: String| syn::Error::new(attr.file.span(), message);
-    let description = &loaded.description;
+    let description = &loaded.located.description;
     let ident = &input.ident;
     if description.joints.is_empty() {
         return Err(on_file(format!(
@@ -33,17 +33,24 @@ fn try_derive(input: &syn::DeriveInput) -> Result<TokenStream, syn::Error> {
 
     let model = Model::new(description);
     let plan = Plan::new(&model);
-    let bodies = codegen::Bodies::new(&plan);
-    self_check::run(description, &model, &bodies).map_err(on_file)?;
+    let functions = codegen::Functions::new(&codegen::Bodies::new(&plan));
+    self_check::run(description, &model, &functions).map_err(on_file)?;
     let forward = codegen::forward(
         description,
         &model,
         &plan,
-        &bodies,
+        &functions,
         ident,
         &attr.file.value(),
     );
-    let inverse = ik::emit(description, ident).map_err(on_file)?;
+    let sin_cos_forward = functions.forward_parts_sin_cos.is_some();
+    let inverse =
+        ik::emit(description, ident, sin_cos_forward).map_err(|refusal| match refusal {
+            ik::Refusal::NotClosedForm(reason) => {
+                syn::Error::new(attr.file.span(), located_refusal(&loaded.located, &reason))
+            }
+            ik::Refusal::SelfCheck(message) => on_file(message),
+        })?;
 
     let code = forward.code;
     let executable = quote! {
@@ -58,7 +65,7 @@ fn try_derive(input: &syn::DeriveInput) -> Result<TokenStream, syn::Error> {
     let reference = forward.reference;
     let path = loaded.path.to_string_lossy().into_owned();
     let dump_var = DUMP_DIR;
-    codegen::allow_generated_lints(quote! {
+    Ok(codegen::allow_generated_lints(quote! {
         // Editing the YAML file rebuilds the crate, and so does setting or changing the dump
         // directory (rustc records the variables `option_env!` reads).
         const _: &str = ::core::include_str!(#path);
@@ -66,8 +73,46 @@ fn try_derive(input: &syn::DeriveInput) -> Result<TokenStream, syn::Error> {
         #executable
         #reference
         #source_const
-    })
-    .map_err(on_file)
+    }))
+}
+
+/// The refusal of the closed form, rendered like the loader's errors: at the row of the first joint
+/// involved (or the `ik:` line), the other rows named, and what to do.
+fn located_refusal(
+    located: &dh_runtime::Located,
+    reason: &dh_runtime::ik::NotClosedForm,
+) -> String {
+    let joints = reason.joints();
+    let message = format!("robot `{}`: {reason}", located.description.name);
+    let span = joints
+        .first()
+        .and_then(|&j| located.rows.get(j - 1))
+        .or(located.ik.as_ref())
+        .or(located.rows.first());
+    let mut diagnostic = match span {
+        Some(span) => span.diagnostic(message),
+        None => dh_runtime::Diagnostic::new(0, 0, message),
+    };
+    if let Some(&first) = joints.first() {
+        diagnostic = diagnostic.with_label(format!("joint {first}"));
+    }
+    let keys: Vec<String> = joints
+        .iter()
+        .filter_map(|&j| {
+            located
+                .rows
+                .get(j - 1)
+                .map(|row| format!("joint {j} on line {}", row.line))
+        })
+        .collect();
+    if !keys.is_empty() {
+        diagnostic = diagnostic.with_key(keys.join(", "));
+    }
+    let error = dh_runtime::LoadError {
+        origin: located.origin.clone(),
+        diagnostics: vec![diagnostic.with_help(reason.help())],
+    };
+    input::render_each(&error).join("\n")
 }
 
 fn dump(dir: &Path, ident: &syn::Ident, source: &str) -> Result<(), String> {

@@ -43,7 +43,14 @@ fn stubs(input: &syn::DeriveInput, n: &syn::Ident) -> TokenStream {
         }
 
         impl #impl_generics ::dh_runtime::InverseKinematics<#n> for #ident #type_generics #where_clause {
-            fn inverse(&self, _pose: &#isometry) -> #result<::dh_runtime::Solutions<#n>, #ik_error> {
+            type Solutions = ::dh_runtime::Solutions<#n, 1>;
+            type Branches = ::dh_runtime::Solutions<#n, 1>;
+
+            fn inverse(&self, _pose: &#isometry) -> #result<Self::Solutions, #ik_error> {
+                ::core::unreachable!(#message)
+            }
+
+            fn inverse_branches(&self, _pose: &#isometry) -> #result<Self::Branches, #ik_error> {
                 ::core::unreachable!(#message)
             }
 
@@ -64,16 +71,17 @@ fn stubs(input: &syn::DeriveInput, n: &syn::Ident) -> TokenStream {
                 additions: 0,
             };
             pub const DESCRIPTION: ::dh_runtime::Description = ::dh_runtime::Description {
-                name: ::std::borrow::Cow::Borrowed(""),
+                name: ::dh_runtime::__private::Cow::Borrowed(""),
                 convention: ::dh_runtime::Convention::Modified,
                 ik: ::dh_runtime::IkMode::None,
-                joints: ::std::borrow::Cow::Borrowed(&[]),
-                base: ::std::borrow::Cow::Borrowed(&[]),
-                tool: ::std::borrow::Cow::Borrowed(&[]),
+                joints: ::dh_runtime::__private::Cow::Borrowed(&[]),
+                base: ::dh_runtime::__private::Cow::Borrowed(&[]),
+                tool: ::dh_runtime::__private::Cow::Borrowed(&[]),
             };
             pub const SYMBOLIC_TEXT: &'static str = "";
             pub const SYMBOLIC_LATEX: &'static str = "";
             pub const GENERATED_SOURCE: &'static str = "";
+            pub const MOST_SOLUTIONS: usize = 1;
 
             pub fn forward_parts(
                 _q: &[f64; #n],
@@ -102,7 +110,7 @@ fn stubs(input: &syn::DeriveInput, n: &syn::Ident) -> TokenStream {
                 ::core::unreachable!(#message)
             }
 
-            pub fn numeric_chain() -> &'static ::dh_runtime::FixedChain<#n> {
+            pub fn numeric_chain() -> ::dh_runtime::FixedChain<#n> {
                 ::core::unreachable!(#message)
             }
         }

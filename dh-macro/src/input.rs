@@ -1,4 +1,5 @@
-//! Resolving the YAML path and loading the description, with errors on the path literal.
+//! Resolving the description's path and loading it (YAML, or a chain imported from a URDF), with
+//! errors on the path literal.
 //!
 //! The path in `#[dh(file = "...")]` is relative to the directory of the invoking crate's
 //! `Cargo.toml`: `CARGO_MANIFEST_DIR`, or [`MANIFEST_DIR_OVERRIDE`] for the crates cargo was asked to
@@ -10,9 +11,11 @@ use std::io;
 use std::panic::{self, AssertUnwindSafe};
 use std::path::{Path, PathBuf};
 
-use dh_runtime::{Description, LoadError};
+use dh_runtime::loader::suggest::closest;
+use dh_runtime::urdf::{self, ImportOptions};
+use dh_runtime::{LoadError, Located};
 
-use crate::attr::{edit_distance, DhAttr};
+use crate::attr::{DhAttr, Source};
 
 /// Environment variable that, when set, replaces `CARGO_MANIFEST_DIR` as the directory `file` is
 /// relative to, in the crates cargo was asked to build (those with `CARGO_PRIMARY_PACKAGE` set).
@@ -25,8 +28,8 @@ pub const MANIFEST_DIR_OVERRIDE: &str = "DH_MANIFEST_DIR";
 
 /// A loaded, validated description and where it came from.
 pub struct Loaded {
-    /// The validated description.
-    pub description: Description,
+    /// The validated description, with where its rows are written.
+    pub located: Located,
     /// Absolute path of the file (for `include_str!`, so editing it rebuilds the crate).
     pub path: PathBuf,
 }
@@ -42,7 +45,18 @@ pub fn load(attr: &DhAttr) -> Result<Loaded, syn::Error> {
     let path = manifest_dir.join(relative);
     let source =
         std::fs::read_to_string(&path).map_err(|e| error(read_error(&written, &path, &e)))?;
-    let description = parse_description(&source, &written).map_err(|messages| {
+    let description = match &attr.source {
+        Source::Yaml => parse_description(&source, &written),
+        Source::Urdf { base, tip } => {
+            let options = ImportOptions {
+                base: base.as_ref().map(syn::LitStr::value),
+                tip: tip.as_ref().map(syn::LitStr::value),
+                ..ImportOptions::default()
+            };
+            import_urdf(&source, &written, &options)
+        }
+    };
+    let description = description.map_err(|messages| {
         // One compile error per problem, each shown like rustc's own, all on the literal.
         let mut errors = messages.into_iter().map(&error);
         let mut combined = errors
@@ -51,7 +65,10 @@ pub fn load(attr: &DhAttr) -> Result<Loaded, syn::Error> {
         errors.for_each(|next| combined.combine(next));
         combined
     })?;
-    Ok(Loaded { description, path })
+    Ok(Loaded {
+        located: description,
+        path,
+    })
 }
 
 /// The path as written, if it is a usable relative path.
@@ -122,25 +139,24 @@ fn similar_file(written: &str) -> Option<String> {
     let wanted = written_path.file_name()?.to_str()?;
     let parent = written_path.parent().unwrap_or(Path::new(""));
     let directory = manifest_dir().ok()?.join(parent);
-    let entries = std::fs::read_dir(directory).ok()?;
-    let (_, closest) = entries
+    let mut names: Vec<String> = std::fs::read_dir(directory)
+        .ok()?
         .filter_map(|entry| entry.ok()?.file_name().into_string().ok())
-        .map(|name| (edit_distance(wanted, &name), name))
-        .filter(|(distance, _)| *distance <= 2)
-        .min()?;
-    Some(parent.join(closest).to_string_lossy().into_owned())
+        .collect();
+    // the directory's order is the file system's: sort, so that a tie always goes the same way
+    names.sort_unstable();
+    let similar = closest(wanted, &names)?;
+    Some(parent.join(similar).to_string_lossy().into_owned())
 }
 
 /// Parses and validates the YAML text; `written` names it in the loader's rendered errors.
 ///
 /// Each error message is one diagnostic as the loader renders it (`--> file:line:column`, the
 /// source line, a caret, notes), without its leading `error: `, which rustc adds itself.
-fn parse_description(source: &str, written: &str) -> Result<Description, Vec<String>> {
+fn parse_description(source: &str, written: &str) -> Result<Located, Vec<String>> {
     // The loader is written never to panic; should it ever, the user still gets a compile error
     // on the literal instead of "proc-macro derive panicked".
-    let outcome = panic::catch_unwind(AssertUnwindSafe(|| {
-        Description::from_yaml_str(source, written)
-    }));
+    let outcome = panic::catch_unwind(AssertUnwindSafe(|| Located::from_yaml_str(source, written)));
     match outcome {
         Ok(Ok(description)) => Ok(description),
         Ok(Err(load_error)) => Err(render_each(&load_error)),
@@ -158,8 +174,33 @@ fn parse_description(source: &str, written: &str) -> Result<Description, Vec<Str
     }
 }
 
+/// Imports the chain of the URDF text as the derive's description; errors as for
+/// [`parse_description`], located in the URDF file.
+fn import_urdf(
+    source: &str,
+    written: &str,
+    options: &ImportOptions,
+) -> Result<Located, Vec<String>> {
+    let outcome = panic::catch_unwind(AssertUnwindSafe(|| urdf::import(source, written, options)));
+    match outcome {
+        // An imported description has no YAML rows to point at: errors about its joints name
+        // them in the message.
+        Ok(Ok(imported)) => Ok(Located {
+            description: imported.description,
+            origin: written.to_string(),
+            rows: Vec::new(),
+            ik: None,
+        }),
+        Ok(Err(load_error)) => Err(render_each(&load_error)),
+        Err(_) => Err(vec![format!(
+            "internal error in the dh-runtime URDF importer while reading `{written}`; \
+             please report this with the URDF file"
+        )]),
+    }
+}
+
 /// Every diagnostic of `load_error` rendered on its own.
-fn render_each(load_error: &LoadError) -> Vec<String> {
+pub fn render_each(load_error: &LoadError) -> Vec<String> {
     load_error
         .diagnostics
         .iter()

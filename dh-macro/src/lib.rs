@@ -10,19 +10,23 @@ mod expand;
 mod fallback;
 mod ik;
 mod input;
+mod literal;
 mod self_check;
 mod symbolic;
 #[cfg(test)]
 mod test_robots;
 
 /// Derives forward (and, where the structure allows, closed-form inverse) kinematics for a unit struct
-/// from `#[dh(file = "robot.yaml")]`, a path relative to the crate's `CARGO_MANIFEST_DIR`.
+/// from `#[dh(file = "robot.yaml")]`, a path relative to the crate's `CARGO_MANIFEST_DIR`, or from a
+/// chain of a URDF, `#[dh(urdf = "robot.urdf", base = "base_link", tip = "tool0")]` (imported exactly
+/// by `dh_runtime::urdf::import`; `base` defaults to the root link, `tip` to the only leaf).
 ///
 /// Test harnesses that compile code in a scratch crate (trybuild) set `DH_MANIFEST_DIR` to the real
 /// crate's directory; it takes precedence for the crates cargo was asked to build (those with
 /// `CARGO_PRIMARY_PACKAGE`), never for their dependencies. Problems are compile errors on the
-/// `file = "..."` literal (or on the offending part of the item or attribute), the YAML's own shown
-/// as `--> robot.yaml:line:column` with the source line and a caret, all of them at once.
+/// `file = "..."` literal (or on the offending part of the item or attribute), the file's own shown
+/// as `--> robot.yaml:line:column` (or `robot.urdf`) with the source line and a caret, all of them
+/// at once.
 #[proc_macro_derive(Kinematics, attributes(dh))]
 pub fn derive_kinematics(input: proc_macro::TokenStream) -> proc_macro::TokenStream {
     let input = syn::parse_macro_input!(input as syn::DeriveInput);

@@ -1,23 +1,29 @@
-//! The compile-time self-check: before any code is emitted, the emitted function bodies (run by a
+//! The compile-time self-checks: before any code is emitted, the emitted function bodies (run by a
 //! small interpreter, [`interpret`]) and every documented matrix are evaluated at several joint
-//! vectors and compared with the plain numeric product of the DH matrices ([`dh_runtime::Chain`]).
-//! A mismatch is a compile error naming the entry.
+//! vectors and compared with the plain numeric product of the DH matrices ([`dh_runtime::Chain`]),
+//! and the closed-form IK plan is run at sample joint vectors ([`inverse`]). A mismatch is a
+//! compile error naming the entry or the step.
 
 pub(crate) mod interpret;
+mod inverse;
 
-use dh_runtime::check::sample_range;
+pub use inverse::run as inverse;
+
 use dh_runtime::nalgebra::{Isometry3, Matrix4};
 use dh_runtime::rng::SplitMix64;
 use dh_runtime::{chain, Chain, Description};
 
-use crate::codegen::{Bodies, Body};
+use crate::codegen::Functions;
 use crate::symbolic::model::{Model, Reference};
 
 use interpret::Compiled;
 
-/// The three bodies, parsed once.
+/// The emitted function bodies, parsed once: everything a generated forward-kinematics function
+/// computes, including the assembly of its entries into `Matrix3`, `Vector3` and `Isometry3`
+/// (which `Isometry3` then turns into a quaternion; that conversion is nalgebra's, not emitted).
 struct Programs {
     forward: Compiled,
+    forward_sin_cos: Option<Compiled>,
     frames: Compiled,
     links: Compiled,
 }
@@ -29,14 +35,19 @@ const SAMPLES: usize = 8;
 /// far below any real mistake.
 const TOLERANCE: f64 = 1e-9;
 
-/// Checks the emitted `bodies` and the shown matrices of `model` against the numeric chain of
-/// `description`.
-pub fn run(description: &Description, model: &Model, bodies: &Bodies) -> Result<(), String> {
-    let compile = |body: &Body| Compiled::new(&body.statements, &body.entries);
+/// Checks the emitted function bodies `functions` (`forward_parts`, `forward_parts_sin_cos`,
+/// `frames`, `link_transforms`, each as emitted, result assembly included) and the shown matrices
+/// of `model` against the numeric chain of `description`.
+pub fn run(description: &Description, model: &Model, functions: &Functions) -> Result<(), String> {
     let programs = Programs {
-        forward: compile(&bodies.forward)?,
-        frames: compile(&bodies.frames)?,
-        links: compile(&bodies.links)?,
+        forward: Compiled::function(&functions.forward_parts)?,
+        forward_sin_cos: functions
+            .forward_parts_sin_cos
+            .as_ref()
+            .map(Compiled::function)
+            .transpose()?,
+        frames: Compiled::function(&functions.frames)?,
+        links: Compiled::function(&functions.link_transforms)?,
     };
     let chain = Chain::new(description);
     let mut rng = SplitMix64::new(0x5e1f_c8ec);
@@ -45,7 +56,7 @@ pub fn run(description: &Description, model: &Model, bodies: &Bodies) -> Result<
             .joints
             .iter()
             .map(|joint| {
-                let (lower, upper) = sample_range(joint);
+                let (lower, upper) = joint.sample_range();
                 if sample == 0 {
                     0.0_f64.clamp(lower, upper)
                 } else {
@@ -71,6 +82,16 @@ fn check_at(chain: &Chain, model: &Model, programs: &Programs, q: &[f64]) -> Res
     };
 
     compare_program("the tool pose (`forward`)", &programs.forward, &[end], q)?;
+    if let Some(program) = &programs.forward_sin_cos {
+        let sin_cos: Vec<(f64, f64)> = q.iter().map(|&x| dh_runtime::trig::sin_cos(x)).collect();
+        let outputs = program.run_sin_cos(&sin_cos)?;
+        compare(
+            "the tool pose from sines and cosines (`forward_parts_sin_cos`)",
+            &outputs[0],
+            &end.to_homogeneous(),
+            q,
+        )?;
+    }
     compare_program("frame (`frames`)", &programs.frames, &frames, q)?;
     compare_program(
         "link transform (`link_transforms`)",
@@ -143,8 +164,13 @@ fn compare(
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::codegen::Bodies;
     use crate::symbolic::plan::Plan;
     use crate::test_robots;
+
+    fn functions(plan: &Plan) -> Functions {
+        Functions::new(&Bodies::new(plan))
+    }
 
     #[test]
     fn generated_expressions_agree_with_the_chain() {
@@ -157,7 +183,7 @@ mod tests {
         ] {
             let model = Model::new(&description);
             let plan = Plan::new(&model);
-            run(&description, &model, &Bodies::new(&plan)).unwrap();
+            run(&description, &model, &functions(&plan)).unwrap();
         }
     }
 
@@ -169,10 +195,57 @@ mod tests {
         // corrupt one entry of the tool pose: replace r12 by r11
         let output = &mut plan.forward.outputs[0];
         output.rotation[0][1] = output.rotation[0][0];
-        let message = run(&description, &model, &Bodies::new(&plan)).unwrap_err();
+        let message = run(&description, &model, &functions(&plan)).unwrap_err();
         assert!(
             message.contains("entry (row 1, column 2) of the tool pose"),
             "{message}"
         );
+    }
+
+    /// Swaps the first two arguments of the first `Matrix3::new` in `body`: a wrong assembly.
+    fn swap_first_two_matrix_entries(body: &proc_macro2::TokenStream) -> proc_macro2::TokenStream {
+        let text = body.to_string();
+        let at = text.find("Matrix3 :: new (").expect("a Matrix3") + "Matrix3 :: new (".len();
+        let rest = &text[at..];
+        let first = rest.find(',').unwrap();
+        let second = rest[first + 1..].find(',').unwrap() + first + 1;
+        let swapped = format!(
+            "{}{},{},{}",
+            &text[..at],
+            &rest[first + 1..second],
+            &rest[..first],
+            &rest[second + 1..]
+        );
+        swapped.parse().unwrap()
+    }
+
+    /// Fault injection into each emitted function body's assembly: every one is checked.
+    #[test]
+    fn a_wrong_assembly_is_reported_in_every_function() {
+        let description = test_robots::kr210();
+        let model = Model::new(&description);
+        let plan = Plan::new(&model);
+        type Corruption = fn(&mut Functions);
+        let cases: [(&str, Corruption); 4] = [
+            ("of the tool pose (`forward`)", |f| {
+                f.forward_parts = swap_first_two_matrix_entries(&f.forward_parts)
+            }),
+            ("`forward_parts_sin_cos`", |f| {
+                let body = f.forward_parts_sin_cos.as_ref().unwrap();
+                f.forward_parts_sin_cos = Some(swap_first_two_matrix_entries(body));
+            }),
+            ("of frame (`frames`) 0", |f| {
+                f.frames = swap_first_two_matrix_entries(&f.frames)
+            }),
+            ("of link transform (`link_transforms`) 0", |f| {
+                f.link_transforms = swap_first_two_matrix_entries(&f.link_transforms)
+            }),
+        ];
+        for (what, corrupt) in cases {
+            let mut corrupted = functions(&plan);
+            corrupt(&mut corrupted);
+            let message = run(&description, &model, &corrupted).unwrap_err();
+            assert!(message.contains(what), "{what}: {message}");
+        }
     }
 }

@@ -1,4 +1,5 @@
-//! Descriptions built in code for the unit tests (no YAML loader involved).
+//! The robots of the unit tests: the KR210 from its YAML file, and arms built in code that exercise
+//! one feature each (twists, signs, prismatic joints, long chains, parallel axes).
 
 use std::borrow::Cow;
 use std::f64::consts::{FRAC_PI_2, PI};
@@ -9,28 +10,17 @@ fn revolute(alpha: f64, a: f64, d: f64, theta: f64, limit: f64) -> Joint {
     Joint::revolute("joint", alpha, a, d, theta).with_limits(-limit, limit)
 }
 
-/// The KR210 of the write-up (modified convention, URDF gripper correction in the tool).
+/// The description in `robots/<file>`, through the loader the derive uses: the robots that the
+/// `robots` crate derives, here without a dependency on it.
+pub fn load(file: &str) -> Description {
+    let path = format!("{}/../robots/{file}", env!("CARGO_MANIFEST_DIR"));
+    Description::from_file(&path).unwrap_or_else(|e| panic!("{path}: {e}"))
+}
+
+/// The KR210 of the write-up, `robots/kr210.yaml` (the same table and limits as
+/// `robots::Kr210::DESCRIPTION`).
 pub fn kr210() -> Description {
-    let deg = PI / 180.0;
-    Description {
-        name: Cow::Borrowed("KUKA KR210"),
-        convention: Convention::Modified,
-        ik: IkMode::Closed,
-        joints: Cow::Owned(vec![
-            revolute(0.0, 0.0, 0.75, 0.0, 185.0 * deg),
-            revolute(-FRAC_PI_2, 0.35, 0.0, -FRAC_PI_2, 85.0 * deg),
-            revolute(0.0, 1.25, 0.0, 0.0, 210.0 * deg),
-            revolute(-FRAC_PI_2, -0.054, 1.5, 0.0, 350.0 * deg),
-            revolute(FRAC_PI_2, 0.0, 0.0, 0.0, 125.0 * deg),
-            revolute(-FRAC_PI_2, 0.0, 0.0, 0.0, 350.0 * deg),
-        ]),
-        base: Cow::Borrowed(&[]),
-        tool: Cow::Owned(vec![
-            Elementary::Tz(0.303),
-            Elementary::Rz(PI),
-            Elementary::Ry(-FRAC_PI_2),
-        ]),
-    }
+    load("kr210.yaml")
 }
 
 /// A standard-convention arm with a 60° twist, a joint offset, a negative sign, a prismatic joint,

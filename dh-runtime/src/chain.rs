@@ -10,6 +10,10 @@
 //! [`Chain::dof`]; nothing panics, in debug or release. Code that knows the joint count at compile time
 //! uses [`FixedChain`](crate::FixedChain), which checks once when it is built and then takes `[f64; N]`.
 
+use alloc::string::ToString;
+use alloc::vec;
+use alloc::vec::Vec;
+
 use nalgebra::{DMatrix, Isometry3, Translation3, UnitQuaternion, Vector3, Vector6};
 
 use crate::description::{Convention, Description, Elementary, JointKind};
@@ -56,7 +60,7 @@ impl From<JointCountMismatch> for IkError {
 ///     joints: vec![joint].into(), base: (&[][..]).into(), tool: (&[][..]).into(),
 /// };
 /// let chain = Chain::new(&description);
-/// let pose = chain.end_pose(&[std::f64::consts::FRAC_PI_2]).unwrap();
+/// let pose = chain.end_pose(&[core::f64::consts::FRAC_PI_2]).unwrap();
 /// assert!((pose.translation.vector.y - 1.0).abs() < 1e-15);
 /// assert!(chain.end_pose(&[0.0, 0.0]).is_err());
 /// ```

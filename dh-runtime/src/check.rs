@@ -1,4 +1,6 @@
 //! Checks that hold any kinematics implementation against the numeric [`Chain`] of the same description.
+//! The integration tests, `dh check ROBOT` and users who want to hold their own implementation
+//! against the chain call them; generated code does not.
 //!
 //! - [`forward`]: forward kinematics at random joint vectors, worst position and orientation error;
 //! - [`inverse`]: the round trip q → pose → `inverse(pose)`: is q among the solutions, does every
@@ -25,44 +27,27 @@
 //! println!("{report}");
 //! ```
 
-use std::f64::consts::PI;
-use std::fmt;
+use core::fmt;
+use core::ops::Deref;
 
 use crate::chain::JointCountMismatch;
-use crate::description::{Joint, JointKind};
 use crate::pose::pose_error;
 use crate::rng::SplitMix64;
 use crate::{Chain, ForwardKinematics, IkError, InverseKinematics};
-
-/// Where a revolute joint without limits is sampled: [−π, π] radians.
-pub const UNLIMITED_REVOLUTE_RANGE: (f64, f64) = (-PI, PI);
-
-/// Where a prismatic joint without limits is sampled: [0, 1] metres.
-pub const UNLIMITED_PRISMATIC_RANGE: (f64, f64) = (0.0, 1.0);
 
 /// A returned solution must equal the source joint vector within this, in every joint (radians or
 /// metres), for the round trip of [`inverse`] to count it as found.
 pub const ROUND_TRIP_TOLERANCE: f64 = 1e-9;
 
 /// How far beyond a limit (radians or metres) a returned solution may lie before [`inverse`] counts
-/// it as outside the limits: rounding only.
-pub const LIMIT_TOLERANCE: f64 = 1e-12;
+/// it as outside the limits: rounding only (the solvers' own tolerance, one constant for both).
+pub use crate::ik::angles::LIMIT_TOLERANCE;
 
 /// The largest offset per joint of the seed [`inverse`] gives `inverse_nearest`: the seed is the
 /// source joint vector moved by up to this much in each joint.
 pub const NEAREST_SEED_OFFSET: f64 = 0.01;
 
-/// The interval a joint's random values are drawn from: its limits, or
-/// [`UNLIMITED_REVOLUTE_RANGE`] / [`UNLIMITED_PRISMATIC_RANGE`] when it has none.
-pub fn sample_range(joint: &Joint) -> (f64, f64) {
-    match (joint.limits, joint.kind) {
-        (Some(limits), _) => (limits.lower, limits.upper),
-        (None, JointKind::Revolute) => UNLIMITED_REVOLUTE_RANGE,
-        (None, JointKind::Prismatic) => UNLIMITED_PRISMATIC_RANGE,
-    }
-}
-
-/// A joint vector drawn uniformly within each joint's [`sample_range`].
+/// A joint vector drawn uniformly within each joint's [`Joint::sample_range`](crate::Joint::sample_range).
 pub fn random_joints<const N: usize>(
     chain: &Chain,
     rng: &mut SplitMix64,
@@ -71,9 +56,43 @@ pub fn random_joints<const N: usize>(
     Ok(draw(chain, rng))
 }
 
+/// The most joints a report's joint vector holds.
+pub const MAX_REPORTED_JOINTS: usize = 64;
+
+/// A joint vector of any length up to [`MAX_REPORTED_JOINTS`], held inline (the reports are free of
+/// the joint count, for tools that hold robots of several, and allocate nothing).
+#[derive(Clone, Copy, PartialEq)]
+pub struct JointVector {
+    len: usize,
+    values: [f64; MAX_REPORTED_JOINTS],
+}
+
+impl JointVector {
+    /// The first [`MAX_REPORTED_JOINTS`] values of `q`.
+    pub fn new(q: &[f64]) -> Self {
+        let len = q.len().min(MAX_REPORTED_JOINTS);
+        let mut values = [0.0; MAX_REPORTED_JOINTS];
+        values[..len].copy_from_slice(&q[..len]);
+        JointVector { len, values }
+    }
+}
+
+impl Deref for JointVector {
+    type Target = [f64];
+    fn deref(&self) -> &[f64] {
+        &self.values[..self.len]
+    }
+}
+
+impl fmt::Debug for JointVector {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        fmt::Debug::fmt(&**self, f)
+    }
+}
+
 /// The outcome of [`forward`].
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct ForwardReport<const N: usize> {
+#[derive(Debug, Clone, PartialEq)]
+pub struct ForwardReport {
     /// Joint vectors compared.
     pub samples: usize,
     /// Largest distance between the two tool positions, metres (infinite if a pose was not finite).
@@ -81,17 +100,33 @@ pub struct ForwardReport<const N: usize> {
     /// Largest angle between the two tool orientations, radians (infinite if a pose was not finite).
     pub worst_orientation: f64,
     /// The joint vector with the largest sum of both errors.
-    pub worst_q: [f64; N],
+    pub worst_q: JointVector,
 }
 
-impl<const N: usize> ForwardReport<N> {
+impl ForwardReport {
     /// Whether both worst errors are within the given bounds.
     pub fn within(&self, position: f64, orientation: f64) -> bool {
         self.worst_position <= position && self.worst_orientation <= orientation
     }
+
+    /// The report of two batches together.
+    pub fn merge(self, other: ForwardReport) -> ForwardReport {
+        let keep_other = other.worst_position + other.worst_orientation
+            > self.worst_position + self.worst_orientation;
+        ForwardReport {
+            samples: self.samples + other.samples,
+            worst_position: self.worst_position.max(other.worst_position),
+            worst_orientation: self.worst_orientation.max(other.worst_orientation),
+            worst_q: if keep_other {
+                other.worst_q
+            } else {
+                self.worst_q
+            },
+        }
+    }
 }
 
-impl<const N: usize> fmt::Display for ForwardReport<N> {
+impl fmt::Display for ForwardReport {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         write!(
             f,
@@ -109,14 +144,15 @@ pub fn forward<const N: usize, F: ForwardKinematics<N> + ?Sized>(
     chain: &Chain,
     samples: usize,
     seed: u64,
-) -> Result<ForwardReport<N>, JointCountMismatch> {
+) -> Result<ForwardReport, JointCountMismatch> {
     check_dof::<N>(chain)?;
     let mut rng = SplitMix64::new(seed);
+    let mut worst_q = [0.0; N];
     let mut report = ForwardReport {
         samples,
         worst_position: 0.0,
         worst_orientation: 0.0,
-        worst_q: [0.0; N],
+        worst_q: JointVector::new(&[]),
     };
     let mut worst_sum = -1.0;
     for _ in 0..samples {
@@ -127,15 +163,16 @@ pub fn forward<const N: usize, F: ForwardKinematics<N> + ?Sized>(
         report.worst_orientation = report.worst_orientation.max(orientation);
         if position + orientation > worst_sum {
             worst_sum = position + orientation;
-            report.worst_q = q;
+            worst_q = q;
         }
     }
+    report.worst_q = JointVector::new(&worst_q);
     Ok(report)
 }
 
 /// The outcome of [`inverse`].
 #[derive(Debug, Clone, PartialEq)]
-pub struct InverseReport<const N: usize> {
+pub struct InverseReport {
     /// Joint vectors drawn.
     pub samples: usize,
     /// Of those, rejected by the caller's filter (e.g. near a wrist singularity) and not checked.
@@ -144,7 +181,7 @@ pub struct InverseReport<const N: usize> {
     /// [`ROUND_TRIP_TOLERANCE`] (also counted when `inverse` returned an error).
     pub misses: usize,
     /// The first such source vector.
-    pub first_miss: Option<[f64; N]>,
+    pub first_miss: Option<JointVector>,
     /// Checked samples for which `inverse` returned an error.
     pub errors: usize,
     /// The first error returned.
@@ -164,7 +201,7 @@ pub struct InverseReport<const N: usize> {
     pub nearest_misses: usize,
 }
 
-impl<const N: usize> InverseReport<N> {
+impl InverseReport {
     /// Samples actually checked.
     pub fn checked(&self) -> usize {
         self.samples - self.skipped
@@ -180,9 +217,26 @@ impl<const N: usize> InverseReport<N> {
             && self.worst_position <= position
             && self.worst_orientation <= orientation
     }
+
+    /// The report of two batches together.
+    pub fn merge(self, other: InverseReport) -> InverseReport {
+        InverseReport {
+            samples: self.samples + other.samples,
+            skipped: self.skipped + other.skipped,
+            misses: self.misses + other.misses,
+            first_miss: self.first_miss.or(other.first_miss),
+            errors: self.errors + other.errors,
+            first_error: self.first_error.or(other.first_error),
+            solutions: self.solutions + other.solutions,
+            outside_limits: self.outside_limits + other.outside_limits,
+            worst_position: self.worst_position.max(other.worst_position),
+            worst_orientation: self.worst_orientation.max(other.worst_orientation),
+            nearest_misses: self.nearest_misses + other.nearest_misses,
+        }
+    }
 }
 
-impl<const N: usize> fmt::Display for InverseReport<N> {
+impl fmt::Display for InverseReport {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         write!(
             f,
@@ -220,7 +274,7 @@ pub fn inverse<const N: usize, K: InverseKinematics<N> + ?Sized>(
     samples: usize,
     seed: u64,
     mut keep: impl FnMut(&[f64; N]) -> bool,
-) -> Result<InverseReport<N>, JointCountMismatch> {
+) -> Result<InverseReport, JointCountMismatch> {
     check_dof::<N>(chain)?;
     let joints = &chain.description().joints;
     let mut rng = SplitMix64::new(seed);
@@ -285,7 +339,9 @@ pub fn inverse<const N: usize, K: InverseKinematics<N> + ?Sized>(
         }
         if !found {
             report.misses += 1;
-            report.first_miss.get_or_insert(q);
+            report
+                .first_miss
+                .get_or_insert_with(|| JointVector::new(&q));
         }
         let nearest_ok = ik
             .inverse_nearest(&pose, &near)
@@ -312,7 +368,7 @@ fn check_dof<const N: usize>(chain: &Chain) -> Result<(), JointCountMismatch> {
 fn draw<const N: usize>(chain: &Chain, rng: &mut SplitMix64) -> [f64; N] {
     let mut q = [0.0; N];
     for (value, joint) in q.iter_mut().zip(chain.description().joints.iter()) {
-        let (lower, upper) = sample_range(joint);
+        let (lower, upper) = joint.sample_range();
         *value = rng.uniform(lower, upper);
     }
     q

@@ -3,7 +3,8 @@
 //! Every field is `Cow<'static, _>` so that the same type serves a description loaded at run time
 //! and the `const` table that generated code embeds.
 
-use std::borrow::Cow;
+use alloc::borrow::Cow;
+use core::f64::consts::PI;
 
 /// Which Denavit–Hartenberg convention the table is written in.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
@@ -85,7 +86,7 @@ impl Joint {
     ///
     /// ```
     /// use dh_runtime::{Joint, JointKind, Limits};
-    /// let j = Joint::revolute("joint_2", -std::f64::consts::FRAC_PI_2, 0.35, 0.0, 0.0)
+    /// let j = Joint::revolute("joint_2", -core::f64::consts::FRAC_PI_2, 0.35, 0.0, 0.0)
     ///     .with_limits(-0.5, 1.5);
     /// assert_eq!(j.kind, JointKind::Revolute);
     /// assert_eq!(j.limits, Some(Limits { lower: -0.5, upper: 1.5 }));
@@ -108,6 +109,33 @@ impl Joint {
     pub const fn with_limits(mut self, lower: f64, upper: f64) -> Joint {
         self.limits = Some(Limits { lower, upper });
         self
+    }
+
+    /// Where a revolute joint without limits takes its values when they are drawn at random:
+    /// [−π, π] radians.
+    pub const UNLIMITED_REVOLUTE_RANGE: (f64, f64) = (-PI, PI);
+
+    /// Where a prismatic joint without limits takes its values when they are drawn at random:
+    /// [0, 1] metres.
+    pub const UNLIMITED_PRISMATIC_RANGE: (f64, f64) = (0.0, 1.0);
+
+    /// The interval this joint's values are drawn from where they are chosen at random: its
+    /// limits, or [`Joint::UNLIMITED_REVOLUTE_RANGE`] / [`Joint::UNLIMITED_PRISMATIC_RANGE`] when it
+    /// has none. The checks ([`check`](crate::check)), the seeds of the numeric solver and the
+    /// macro's self-check all sample here.
+    ///
+    /// ```
+    /// use dh_runtime::Joint;
+    /// let free = Joint::revolute("joint_1", 0.0, 0.0, 0.75, 0.0);
+    /// assert_eq!(free.sample_range(), Joint::UNLIMITED_REVOLUTE_RANGE);
+    /// assert_eq!(free.with_limits(-1.0, 2.0).sample_range(), (-1.0, 2.0));
+    /// ```
+    pub fn sample_range(&self) -> (f64, f64) {
+        match (self.limits, self.kind) {
+            (Some(limits), _) => (limits.lower, limits.upper),
+            (None, JointKind::Revolute) => Self::UNLIMITED_REVOLUTE_RANGE,
+            (None, JointKind::Prismatic) => Self::UNLIMITED_PRISMATIC_RANGE,
+        }
     }
 
     /// The DH parameters `(alpha, a, d, theta)` of this row at joint value `q`.

@@ -80,8 +80,18 @@ impl<const N: usize> ForwardKinematics<N> for FixedChain<N> {
 }
 
 impl<const N: usize> InverseKinematics<N> for FixedChain<N> {
+    /// Up to [`NUMERIC_CAPACITY`](numeric_ik::NUMERIC_CAPACITY) distinct solutions.
+    type Solutions = Solutions<N, { numeric_ik::NUMERIC_CAPACITY }>;
+    type Branches = Self::Solutions;
+
     /// The distinct solutions reached from deterministic seeds (see [`numeric_ik::inverse`]).
-    fn inverse(&self, pose: &Isometry3<f64>) -> Result<Solutions<N>, IkError> {
+    fn inverse(&self, pose: &Isometry3<f64>) -> Result<Self::Solutions, IkError> {
+        numeric_ik::inverse(&self.chain, pose, &self.options)
+    }
+
+    /// The same as [`inverse`](Self::inverse): the numeric solver knows no branches, and reports
+    /// joints without limits in [−π, π] already.
+    fn inverse_branches(&self, pose: &Isometry3<f64>) -> Result<Self::Branches, IkError> {
         numeric_ik::inverse(&self.chain, pose, &self.options)
     }
 

@@ -1,6 +1,6 @@
 //! [`IkError`]: why an inverse-kinematics request has no answer.
 
-use std::borrow::Cow;
+use alloc::borrow::Cow;
 
 /// Why inverse kinematics returned no solution.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
@@ -28,6 +28,25 @@ pub enum IkError {
         lower: f64,
         /// Its upper limit.
         upper: f64,
+    },
+    /// The position is within reach, but no orientation of the wrist gives the pose's (a wrist
+    /// whose axes are not orthogonal cannot point its last axis everywhere).
+    #[error("orientation unreachable: the wrist misses it by {angle:.6} rad")]
+    OrientationUnreachable {
+        /// How far (radians) the nearest reachable orientation of the last axis is from the pose's.
+        angle: f64,
+    },
+    /// A branch within the limits was computed but its forward kinematics missed the pose by more
+    /// than the solver's tolerance (1e-9): a numerical failure, not a property of the pose.
+    #[error(
+        "numerical failure: the closest branch within the limits misses the pose by {position:.3e} m, \
+         {orientation:.3e} rad; please report the pose"
+    )]
+    Inaccurate {
+        /// Position error of the closest branch, metres.
+        position: f64,
+        /// Orientation error of the closest branch, radians.
+        orientation: f64,
     },
     /// The pose itself is malformed.
     #[error("invalid pose: {reason}")]

@@ -21,10 +21,14 @@
 //! [`FixedChain`](crate::FixedChain)) keep their work arrays on the stack; [`Chain::inverse_numeric`]
 //! allocates its work vectors once per call.
 
+use alloc::format;
+use alloc::vec;
+use alloc::vec::Vec;
+
 use nalgebra::{Isometry3, Matrix6, Vector6};
 
-use crate::check::sample_range;
 use crate::description::{JointKind, Limits};
+use crate::ik::angles::wrap;
 use crate::pose::validate;
 use crate::rng::SplitMix64;
 use crate::{Chain, IkError, Solutions};
@@ -136,8 +140,12 @@ pub fn inverse_nearest<const N: usize>(
     Ok(q)
 }
 
+/// The most distinct solutions [`inverse`] returns.
+pub const NUMERIC_CAPACITY: usize = 64;
+
 /// Every distinct solution reached from [`NumericIkOptions::seeds`] deterministic seeds within the
-/// joint limits (independent of any current position), in the order the seeds found them.
+/// joint limits (independent of any current position), in the order the seeds found them (at most
+/// [`NUMERIC_CAPACITY`]).
 ///
 /// Revolute joints without limits are reported in [−π, π]. This finds the solutions whose basin the
 /// seeds fall in — usually all of a 6-joint arm's branches, but it is no proof that none is missing.
@@ -146,7 +154,7 @@ pub fn inverse<const N: usize>(
     chain: &Chain,
     pose: &Isometry3<f64>,
     options: &NumericIkOptions,
-) -> Result<Solutions<N>, IkError> {
+) -> Result<Solutions<N, NUMERIC_CAPACITY>, IkError> {
     if chain.dof() != N {
         return Err(crate::chain::JointCountMismatch {
             expected: chain.dof(),
@@ -164,7 +172,7 @@ pub fn inverse<const N: usize>(
     for _ in 0..options.seeds {
         let mut q = [0.0; N];
         for (value, joint) in q.iter_mut().zip(joints.iter()) {
-            let (lower, upper) = sample_range(joint);
+            let (lower, upper) = joint.sample_range();
             *value = rng.uniform(lower, upper);
         }
         match solve(
@@ -178,7 +186,7 @@ pub fn inverse<const N: usize>(
             Ok(_) => {
                 for (value, joint) in q.iter_mut().zip(joints.iter()) {
                     if is_unlimited_revolute(joint.kind, joint.limits) {
-                        *value = wrap_angle(*value);
+                        *value = wrap(*value);
                     }
                 }
                 let known = solutions
@@ -353,7 +361,8 @@ fn solve(
         let stalled = patience == Patience::GiveUpOnStall
             && iterations > 0
             && iterations % STALL_WINDOW == 0
-            && error.cost() > STALL_RATIO * std::mem::replace(&mut window_start_cost, error.cost());
+            && error.cost()
+                > STALL_RATIO * core::mem::replace(&mut window_start_cost, error.cost());
         if stalled || iterations >= options.max_iterations || damping > MAX_DAMPING {
             return Err(IkError::NoConvergence {
                 iterations,
@@ -532,13 +541,6 @@ fn is_unlimited_revolute(kind: JointKind, limits: Option<Limits>) -> bool {
     kind == JointKind::Revolute && limits.is_none()
 }
 
-/// `angle` moved by a multiple of 2π into [−π, π].
-fn wrap_angle(angle: f64) -> f64 {
-    use std::f64::consts::{PI, TAU};
-    let wrapped = (angle + PI).rem_euclid(TAU) - PI;
-    wrapped.clamp(-PI, PI)
-}
-
 /// Whether two solutions agree in every joint within `tolerance` (unlimited revolute joints modulo 2π).
 fn same_solution(chain: &Chain, a: &[f64], b: &[f64], tolerance: f64) -> bool {
     chain
@@ -548,26 +550,10 @@ fn same_solution(chain: &Chain, a: &[f64], b: &[f64], tolerance: f64) -> bool {
         .zip(a.iter().zip(b.iter()))
         .all(|(joint, (x, y))| {
             let difference = if is_unlimited_revolute(joint.kind, joint.limits) {
-                wrap_angle(x - y)
+                wrap(x - y)
             } else {
                 x - y
             };
             difference.abs() <= tolerance
         })
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn wrap_angle_lands_in_range() {
-        use std::f64::consts::PI;
-        for k in -5..=5 {
-            let a = 0.3 + k as f64 * 2.0 * PI;
-            assert!((wrap_angle(a) - 0.3).abs() < 1e-12);
-        }
-        assert!(wrap_angle(PI).abs() <= PI);
-        assert!(wrap_angle(-PI).abs() <= PI);
-    }
 }

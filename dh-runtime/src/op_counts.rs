@@ -1,6 +1,6 @@
 //! [`OpCounts`]: what one evaluation of generated forward kinematics costs.
 
-use std::fmt;
+use core::fmt;
 
 /// Operation counts of a generated function, as `dh-macro` emitted it (before the optimiser).
 ///

@@ -7,9 +7,11 @@
 //! - [`validate`], which every inverse-kinematics solver calls first;
 //! - [`pose_error`], the distance between two poses used by every check.
 
+use alloc::format;
+
 use nalgebra::{Isometry3, Quaternion, Rotation3, Translation3, UnitQuaternion, Vector3};
 
-use crate::IkError;
+use crate::{math, IkError};
 
 /// How far from 1 the norm of a pose's quaternion may be for [`validate`] to accept it.
 ///
@@ -31,7 +33,7 @@ pub const QUATERNION_NORMALISE_TOLERANCE: f64 = 1e-6;
 ///
 /// ```
 /// use dh_runtime::pose::from_position_quaternion;
-/// let half = std::f64::consts::FRAC_1_SQRT_2;
+/// let half = core::f64::consts::FRAC_1_SQRT_2;
 /// let pose = from_position_quaternion(1.0, 2.0, 3.0, 0.0, 0.0, half, half).unwrap();
 /// let x = pose.rotation * dh_runtime::nalgebra::Vector3::x();
 /// assert!((x.y - 1.0).abs() < 1e-15); // a quarter turn about z
@@ -98,14 +100,14 @@ pub fn from_position_rpy(
 pub fn to_rpy(rotation: &UnitQuaternion<f64>) -> (f64, f64, f64) {
     let r = rotation.to_rotation_matrix();
     let m = r.matrix();
-    let yaw = m[(1, 0)].atan2(m[(0, 0)]);
-    let pitch = (-m[(2, 0)]).atan2(m[(0, 0)].hypot(m[(1, 0)]));
+    let yaw = math::atan2(m[(1, 0)], m[(0, 0)]);
+    let pitch = math::atan2(-m[(2, 0)], math::hypot(m[(0, 0)], m[(1, 0)]));
     // Roll from what is left once yaw and pitch are undone: well conditioned even at gimbal lock,
     // where it absorbs whatever yaw was chosen.
     let rest = Rotation3::from_axis_angle(&Vector3::y_axis(), -pitch)
         * Rotation3::from_axis_angle(&Vector3::z_axis(), -yaw)
         * r;
-    let roll = rest.matrix()[(2, 1)].atan2(rest.matrix()[(2, 2)]);
+    let roll = math::atan2(rest.matrix()[(2, 1)], rest.matrix()[(2, 2)]);
     (roll, pitch, yaw)
 }
 
@@ -158,7 +160,7 @@ pub fn pose_error(a: &Isometry3<f64>, b: &Isometry3<f64>) -> (f64, f64) {
     let position = (a.translation.vector - b.translation.vector).norm();
     let relative = a.rotation.quaternion().conjugate() * b.rotation.quaternion();
     // atan2 keeps full precision for tiny angles, where acos(w) would lose half the digits.
-    let angle = 2.0 * relative.imag().norm().atan2(relative.w.abs());
+    let angle = 2.0 * math::atan2(relative.imag().norm(), relative.w.abs());
     (position, angle)
 }
 

@@ -1,4 +1,6 @@
-//! A small seeded pseudo-random generator (SplitMix64) for the checks: deterministic, dependency-free.
+//! A small seeded pseudo-random generator (SplitMix64): deterministic and dependency-free, for the
+//! joint vectors of the [`check`](crate::check)s, the macro's self-check and the seeds of the
+//! numeric solver.
 
 /// SplitMix64: fast, statistically sound for sampling joint vectors, and the same on every platform.
 #[derive(Debug, Clone)]

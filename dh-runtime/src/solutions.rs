@@ -1,52 +1,65 @@
 //! [`Solutions`]: a fixed-capacity, allocation-free set of joint vectors.
 
-use std::ops::Deref;
+use core::mem::MaybeUninit;
+use core::ops::Deref;
 
-/// Up to [`Solutions::CAPACITY`] joint vectors, stored inline (no heap allocation).
+/// Up to `C` joint vectors of `N` joints, stored inline (no heap allocation).
 ///
-/// Derefs to `[[f64; N]]`, so it can be iterated, indexed and measured like a slice.
+/// Derefs to `[[f64; N]]`, so it can be iterated, indexed and measured like a slice. A generated
+/// robot's solution set has the capacity its joint limits need (`Robot::MOST_SOLUTIONS`); its
+/// size on the stack is `8 + 8 · N · C` bytes (a 6-joint arm with 48 solutions: 2 312 bytes).
+/// Creating one writes nothing but its length: the slots are uninitialised until pushed.
 ///
 /// ```
 /// use dh_runtime::Solutions;
-/// let mut s = Solutions::<2>::new();
+/// let mut s = Solutions::<2, 4>::new();
 /// assert!(s.push([0.1, 0.2]));
 /// assert_eq!(s.len(), 1);
 /// assert_eq!(s[0], [0.1, 0.2]);
+/// assert_eq!(Solutions::<2, 4>::CAPACITY, 4);
 /// ```
 #[derive(Clone, Copy)]
-pub struct Solutions<const N: usize> {
+pub struct Solutions<const N: usize, const C: usize> {
     len: usize,
-    items: [[f64; N]; Solutions::<0>::CAPACITY],
+    /// `items[..len]` are initialised.
+    items: [MaybeUninit<[f64; N]>; C],
 }
 
-impl<const N: usize> Solutions<N> {
-    /// How many solutions fit: 8 arm/wrist branches times the 2π-equivalents of multi-turn joints.
-    pub const CAPACITY: usize = 64;
+impl<const N: usize, const C: usize> Solutions<N, C> {
+    /// How many solutions fit.
+    pub const CAPACITY: usize = C;
 
     /// An empty set.
     pub const fn new() -> Self {
         Solutions {
             len: 0,
-            items: [[0.0; N]; Solutions::<0>::CAPACITY],
+            items: [const { MaybeUninit::uninit() }; C],
         }
     }
 
     /// Appends `q`; returns `false` (and drops `q`) when the set is full.
+    #[inline]
     pub fn push(&mut self, q: [f64; N]) -> bool {
-        if self.len == Self::CAPACITY {
+        if self.len == C {
             return false;
         }
-        self.items[self.len] = q;
+        self.items[self.len].write(q);
         self.len += 1;
         true
+    }
+
+    /// Removes every solution.
+    pub fn clear(&mut self) {
+        self.len = 0;
     }
 
     /// Keeps only the solutions for which `keep` returns true, preserving their order.
     pub fn retain(&mut self, mut keep: impl FnMut(&[f64; N]) -> bool) {
         let mut kept = 0;
         for i in 0..self.len {
-            if keep(&self.items[i]) {
-                self.items[kept] = self.items[i];
+            let q = self[i];
+            if keep(&q) {
+                self.items[kept].write(q);
                 kept += 1;
             }
         }
@@ -73,28 +86,37 @@ impl<const N: usize> Solutions<N> {
     }
 }
 
-impl<const N: usize> Default for Solutions<N> {
+impl<const N: usize, const C: usize> Default for Solutions<N, C> {
     fn default() -> Self {
         Self::new()
     }
 }
 
-impl<const N: usize> Deref for Solutions<N> {
+impl<const N: usize, const C: usize> Deref for Solutions<N, C> {
     type Target = [[f64; N]];
+    #[inline]
     fn deref(&self) -> &[[f64; N]] {
-        &self.items[..self.len]
+        // SAFETY: the first `len` items were written by `push` or `retain` (and `len <= C`);
+        // `MaybeUninit<T>` has the layout of `T`.
+        unsafe { core::slice::from_raw_parts(self.items.as_ptr().cast::<[f64; N]>(), self.len) }
     }
 }
 
-impl<const N: usize> std::fmt::Debug for Solutions<N> {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+impl<const N: usize, const C: usize> core::fmt::Debug for Solutions<N, C> {
+    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
         f.debug_list().entries(self.iter()).finish()
     }
 }
 
-impl<'a, const N: usize> IntoIterator for &'a Solutions<N> {
+impl<const N: usize, const C: usize> PartialEq for Solutions<N, C> {
+    fn eq(&self, other: &Self) -> bool {
+        **self == **other
+    }
+}
+
+impl<'a, const N: usize, const C: usize> IntoIterator for &'a Solutions<N, C> {
     type Item = &'a [f64; N];
-    type IntoIter = std::slice::Iter<'a, [f64; N]>;
+    type IntoIter = core::slice::Iter<'a, [f64; N]>;
     fn into_iter(self) -> Self::IntoIter {
         self.iter()
     }
@@ -106,17 +128,18 @@ mod tests {
 
     #[test]
     fn push_stops_at_capacity() {
-        let mut s = Solutions::<1>::new();
-        for i in 0..Solutions::<1>::CAPACITY {
+        let mut s = Solutions::<1, 5>::new();
+        for i in 0..5 {
             assert!(s.push([i as f64]));
         }
         assert!(!s.push([0.0]));
-        assert_eq!(s.len(), Solutions::<1>::CAPACITY);
+        assert_eq!(s.len(), 5);
+        assert_eq!(&*s, &[[0.0], [1.0], [2.0], [3.0], [4.0]]);
     }
 
     #[test]
     fn nearest_uses_weights() {
-        let mut s = Solutions::<2>::new();
+        let mut s = Solutions::<2, 8>::new();
         s.push([1.0, 0.0]);
         s.push([0.0, 0.9]);
         assert_eq!(s.nearest(&[0.0, 0.0], &[1.0, 1.0]), Some([0.0, 0.9]));
@@ -125,11 +148,13 @@ mod tests {
 
     #[test]
     fn retain_keeps_order() {
-        let mut s = Solutions::<1>::new();
+        let mut s = Solutions::<1, 8>::new();
         for i in 0..5 {
             s.push([i as f64]);
         }
         s.retain(|q| q[0] as i32 % 2 == 0);
         assert_eq!(&*s, &[[0.0], [2.0], [4.0]]);
+        s.clear();
+        assert!(s.is_empty());
     }
 }

@@ -1,8 +1,12 @@
-//! The traits that generated code (and the numeric [`Chain`](crate::Chain)) implement.
+//! The traits that generated code implements, and so does [`FixedChain`](crate::FixedChain), the
+//! numeric chain of a joint count known at compile time (the dynamically sized
+//! [`Chain`](crate::Chain) has inherent methods instead, which check the joint count).
+
+use core::ops::Deref;
 
 use nalgebra::Isometry3;
 
-use crate::{IkError, Solutions};
+use crate::IkError;
 
 /// Forward kinematics of an `N`-joint arm: joint values to the pose of the tool frame in the base frame.
 pub trait ForwardKinematics<const N: usize> {
@@ -12,8 +16,22 @@ pub trait ForwardKinematics<const N: usize> {
 
 /// Inverse kinematics of an `N`-joint arm.
 pub trait InverseKinematics<const N: usize>: ForwardKinematics<N> {
-    /// Every solution within the joint limits that reproduces `pose`.
-    fn inverse(&self, pose: &Isometry3<f64>) -> Result<Solutions<N>, IkError>;
+    /// The solution set: a [`Solutions<N, C>`](crate::Solutions) whose capacity `C` is the
+    /// implementor's bound on the solutions of one pose (for a generated closed-form robot, the
+    /// bound its joint limits allow: `Robot::MOST_SOLUTIONS`), held inline, no heap.
+    type Solutions: Deref<Target = [[f64; N]]> + core::fmt::Debug;
+
+    /// The set [`inverse_branches`](Self::inverse_branches) returns: one solution per
+    /// configuration branch (for a generated closed-form robot `Solutions<N, 8>`, 392 bytes).
+    type Branches: Deref<Target = [[f64; N]]> + core::fmt::Debug;
+
+    /// Every solution within the joint limits that reproduces `pose` (for a closed form: every
+    /// configuration branch, each with every 2π-equivalent within the limits).
+    fn inverse(&self, pose: &Isometry3<f64>) -> Result<Self::Solutions, IkError>;
+
+    /// One solution per configuration branch, each joint wrapped into its limits as near 0 as
+    /// they allow (what rs-opw-kinematics returns): for callers who do not want every turn.
+    fn inverse_branches(&self, pose: &Isometry3<f64>) -> Result<Self::Branches, IkError>;
 
     /// The solution closest to `current` (joint distance, every joint weighted 1).
     fn inverse_nearest(

@@ -23,7 +23,7 @@ pub const REDUCED_RANGE: f64 = 1.0e5;
 /// Below this |x|, `sin x` rounds to `x` and `cos x` to 1 (|x|³/6 and x²/2 are under half an ulp).
 const TINY: f64 = 1.0 / 134_217_728.0; // 2⁻²⁷
 
-const THIRTY_TWO_OVER_PI: f64 = 32.0 * std::f64::consts::FRAC_1_PI;
+const THIRTY_TWO_OVER_PI: f64 = 32.0 * core::f64::consts::FRAC_1_PI;
 /// π/32 rounded to 33 significant bits: `n · STEP_HIGH` is exact for |n| < 2²⁰ (|x| ≤ 1.02e5).
 const STEP_HIGH: f64 = 0.09817477042088285;
 /// π/32 − `STEP_HIGH`.
@@ -41,7 +41,7 @@ const QUARTER_SINES: [f64; 17] = [
     0.47139673682599764,
     0.5555702330196022,
     0.6343932841636455,
-    std::f64::consts::FRAC_1_SQRT_2,
+    core::f64::consts::FRAC_1_SQRT_2,
     0.773010453362737,
     0.8314696123025452,
     0.881921264348355,
@@ -117,14 +117,14 @@ fn outside_reduced_range(x: f64) -> (f64, f64) {
     if x.abs() < TINY {
         (x, 1.0)
     } else {
-        x.sin_cos()
+        crate::math::sin_cos(x)
     }
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
-    use std::f64::consts::{FRAC_PI_2, PI};
+    use core::f64::consts::{FRAC_PI_2, PI};
 
     const TOLERANCE: f64 = 2.5e-16;
 

@@ -3,18 +3,20 @@
 //! `Chain::end_pose`, rs-opw-kinematics' `forward` (closed-form OPW model) and
 //! the `k` crate's serial chain, all proven equal to each other by `tests/tests/peers_agree.rs`.
 //!
-//! `floor_six_sin_cos` is no contender: it times only the six `sin_cos` calls every pose needs, the
-//! floor under any closed form that uses the standard library's trigonometry.
+//! `floor_six_trig_sin_cos` and `floor_six_std_sin_cos` are no contenders: they time only the six
+//! `sin_cos` calls a pose needs, with the runtime's `trig::sin_cos` that generated code calls, and
+//! with std's (the floor under a closed form that uses the standard library's trigonometry).
 //!
-//! Run with `cargo bench -p robots --bench forward`. One iteration evaluates all 64 vectors, so the
-//! time per pose is the reported time / 64 (criterion also prints it as throughput).
+//! Run with `cargo bench -p robots --bench forward`, or `robots/benches/report forward` for the
+//! table of `robots/README-benchmarks.md`. One iteration evaluates all 64 vectors, so the time per
+//! pose is the reported time / 64 (criterion also prints it as throughput).
 
 use std::hint::black_box;
 use std::time::Duration;
 
 use criterion::{criterion_group, criterion_main, Criterion, Throughput};
 use dh_runtime::rng::SplitMix64;
-use dh_runtime::{Chain, Description, ForwardKinematics};
+use dh_runtime::{check, trig, Chain, ForwardKinematics};
 use robots::Kr210;
 
 #[allow(dead_code)]
@@ -23,30 +25,18 @@ mod peers;
 /// How many joint vectors each iteration cycles through.
 const POSES: usize = 64;
 
-fn kr210() -> Description {
-    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/kr210.yaml");
-    Description::from_file(path).unwrap_or_else(|e| panic!("{e}"))
-}
-
 /// A fixed set of joint vectors, uniform within the KR210's limits.
-fn joint_vectors(description: &Description) -> Vec<[f64; 6]> {
+fn joint_vectors(chain: &Chain) -> Vec<[f64; 6]> {
     let mut rng = SplitMix64::new(0x00F0_4A4D);
     (0..POSES)
-        .map(|_| {
-            let mut q = [0.0; 6];
-            for (value, joint) in q.iter_mut().zip(description.joints.iter()) {
-                let limits = joint.limits.expect("the KR210 has limits on every joint");
-                *value = rng.uniform(limits.lower, limits.upper);
-            }
-            q
-        })
+        .map(|_| check::random_joints(chain, &mut rng).expect("six joints"))
         .collect()
 }
 
 fn forward(c: &mut Criterion) {
-    let description = kr210();
-    let joints = joint_vectors(&description);
+    let description = Kr210::DESCRIPTION;
     let chain = Chain::new(&description);
+    let joints = joint_vectors(&chain);
     let opw = peers::OpwPeer::kr210();
     let k_chain = peers::k_kr210(&description);
 
@@ -67,8 +57,18 @@ fn forward(c: &mut Criterion) {
             }
         })
     });
-    group.bench_function("floor_six_sin_cos", |b| {
-        // Not a contender: the six `f64::sin_cos` calls any KR210 pose needs, and nothing else.
+    group.bench_function("floor_six_trig_sin_cos", |b| {
+        // Not a contender: the six `dh_runtime::trig::sin_cos` calls the generated pose makes, and
+        // nothing else.
+        b.iter(|| {
+            for q in &joints {
+                let q = black_box(q);
+                black_box(q.map(trig::sin_cos));
+            }
+        })
+    });
+    group.bench_function("floor_six_std_sin_cos", |b| {
+        // Not a contender: the same six calls with std's `f64::sin_cos` (two libm calls each).
         b.iter(|| {
             for q in &joints {
                 let q = black_box(q);

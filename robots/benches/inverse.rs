@@ -1,8 +1,14 @@
-//! Inverse kinematics of the KUKA KR210, every contender on the same 64 reachable poses in one run:
-//! the generated closed-form `robots::Kr210::inverse` (all solutions within the limits, 2π-equivalents
-//! included) and `inverse_nearest`, rs-opw-kinematics' closed-form `inverse` (all solutions; without and with the KR210's limits), the
-//! runtime's numeric solver (`dh_runtime::numeric_ik`: nearest from a seed, and all solutions from its
-//! deterministic seeds) and the `k` crate's `JacobianIkSolver` from the same seed.
+//! Inverse kinematics, every contender on the same 64 reachable poses per robot in one run:
+//! - KR210: the generated closed-form `robots::Kr210::inverse` (all solutions within the limits,
+//!   2π-equivalents included), `inverse_branches` and `inverse_nearest`, rs-opw-kinematics'
+//!   closed-form `inverse` (all solutions; without and with the KR210's limits), the `ik-geo`
+//!   crate's `spherical_two_parallel`, the runtime's numeric solver (`dh_runtime::numeric_ik`:
+//!   nearest from a seed, and all solutions from its deterministic seeds) and the `k` crate's
+//!   `JacobianIkSolver` from the same seed;
+//! - UR5: the generated `inverse` (±360° on every joint: every turn), `inverse_branches` (its 8
+//!   configurations), `inverse` of a UR5 limited to ±180° (one value per angle), `ik-geo`'s
+//!   `three_parallel_two_intersecting` and the numeric solver from a nearby seed;
+//! - Stanford arm: the generated `inverse` and the numeric solver.
 //!
 //! Run with `cargo bench -p robots --bench inverse`. One iteration solves all 64 poses, so the time
 //! per pose is the reported time / 64 (criterion also prints it as throughput).
@@ -19,13 +25,18 @@ use dh_runtime::nalgebra::Isometry3;
 use dh_runtime::numeric_ik::{self, NumericIkOptions};
 use dh_runtime::rng::SplitMix64;
 use dh_runtime::{Chain, Description, InverseKinematics};
-use robots::Kr210;
+use robots::{Kr210, StanfordArm, Ur5};
 use rs_opw_kinematics::constraints::{Constraints, BY_PREV};
 use rs_opw_kinematics::kinematic_traits::Kinematics;
 use rs_opw_kinematics::kinematics_impl::OPWKinematics;
 
 #[allow(dead_code)]
 mod peers;
+
+/// The UR5 with every joint limited to ±180°.
+#[derive(dh_macro::Kinematics)]
+#[dh(file = "benches/ur5_half_turn.yaml")]
+struct Ur5HalfTurn;
 
 /// How many poses each iteration cycles through.
 const POSES: usize = 64;
@@ -36,9 +47,13 @@ const SEED_OFFSET: f64 = 0.05;
 /// Convergence tolerance of both seeded numeric solvers (metres and radians).
 const NUMERIC_TOLERANCE: f64 = 1e-10;
 
+fn load(file: &str) -> Description {
+    let path = format!("{}/{file}", env!("CARGO_MANIFEST_DIR"));
+    Description::from_file(&path).unwrap_or_else(|e| panic!("{e}"))
+}
+
 fn kr210() -> Description {
-    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/kr210.yaml");
-    Description::from_file(path).unwrap_or_else(|e| panic!("{e}"))
+    load("kr210.yaml")
 }
 
 /// One benchmark case: the source joints, a seed near them and the pose they reach.
@@ -108,6 +123,22 @@ fn inverse(c: &mut Criterion) {
             }
         })
     });
+    group.bench_function("generated_inverse_branches", |b| {
+        b.iter(|| {
+            for case in &cases {
+                let _ = black_box(Kr210.inverse_branches(black_box(&case.pose)));
+            }
+        })
+    });
+    let ik_geo = peers::IkGeoPeer::new(&description);
+    let ik_geo_targets: Vec<_> = cases.iter().map(|c| ik_geo.target(&c.pose)).collect();
+    group.bench_function("ik_geo_inverse", |b| {
+        b.iter(|| {
+            for target in &ik_geo_targets {
+                black_box(ik_geo.solve(black_box(target)));
+            }
+        })
+    });
     group.bench_function("generated_inverse_nearest", |b| {
         b.iter(|| {
             for case in &cases {
@@ -156,6 +187,8 @@ fn inverse(c: &mut Criterion) {
     });
     group.finish();
 
+    other_robots(c, &options);
+
     // Tens of LM solves per pose: its own group, so its long iterations do not slow the one above.
     let mut group = c.benchmark_group("kr210_inverse_all_numeric");
     group.throughput(Throughput::Elements(POSES as u64));
@@ -167,6 +200,95 @@ fn inverse(c: &mut Criterion) {
                     &chain,
                     black_box(&case.pose),
                     &options,
+                ));
+            }
+        })
+    });
+    group.finish();
+}
+
+/// The UR5 and the Stanford arm: their own poses (64 each, from joints within the limits).
+fn other_robots(c: &mut Criterion, options: &NumericIkOptions) {
+    let ur5 = load("ur5.yaml");
+    let ur5_chain = Chain::new(&ur5);
+    let ur5_cases = cases(&ur5, &ur5_chain);
+    let ik_geo = peers::IkGeoPeer::new(&ur5);
+    let targets: Vec<_> = ur5_cases.iter().map(|c| ik_geo.target(&c.pose)).collect();
+    let counts = |f: &dyn Fn(&Isometry3<f64>) -> usize| -> usize {
+        ur5_cases.iter().map(|c| f(&c.pose)).sum()
+    };
+    eprintln!(
+        "UR5 solutions over {} poses: inverse (±360°) {}, inverse_branches {}, inverse (±180°) {}, ik-geo {}",
+        ur5_cases.len(),
+        counts(&|p| Ur5.inverse(p).map_or(0, |s| s.len())),
+        counts(&|p| Ur5.inverse_branches(p).map_or(0, |s| s.len())),
+        counts(&|p| Ur5HalfTurn.inverse(p).map_or(0, |s| s.len())),
+        counts(&|p| ik_geo.inverse(p).len()),
+    );
+    let mut group = c.benchmark_group("ur5_inverse");
+    group.throughput(Throughput::Elements(POSES as u64));
+    group.bench_function("generated_inverse_every_turn", |b| {
+        b.iter(|| {
+            for case in &ur5_cases {
+                let _ = black_box(Ur5.inverse(black_box(&case.pose)));
+            }
+        })
+    });
+    group.bench_function("generated_inverse_branches", |b| {
+        b.iter(|| {
+            for case in &ur5_cases {
+                let _ = black_box(Ur5.inverse_branches(black_box(&case.pose)));
+            }
+        })
+    });
+    group.bench_function("generated_inverse_half_turn_limits", |b| {
+        b.iter(|| {
+            for case in &ur5_cases {
+                let _ = black_box(Ur5HalfTurn.inverse(black_box(&case.pose)));
+            }
+        })
+    });
+    group.bench_function("ik_geo_inverse", |b| {
+        b.iter(|| {
+            for target in &targets {
+                black_box(ik_geo.solve(black_box(target)));
+            }
+        })
+    });
+    group.bench_function("numeric_inverse_nearest", |b| {
+        b.iter(|| {
+            for case in &ur5_cases {
+                let _ = black_box(numeric_ik::inverse_nearest(
+                    &ur5_chain,
+                    black_box(&case.pose),
+                    &case.seed,
+                    options,
+                ));
+            }
+        })
+    });
+    group.finish();
+
+    let stanford = load("stanford.yaml");
+    let stanford_chain = Chain::new(&stanford);
+    let stanford_cases = cases(&stanford, &stanford_chain);
+    let mut group = c.benchmark_group("stanford_inverse");
+    group.throughput(Throughput::Elements(POSES as u64));
+    group.bench_function("generated_inverse", |b| {
+        b.iter(|| {
+            for case in &stanford_cases {
+                let _ = black_box(StanfordArm.inverse(black_box(&case.pose)));
+            }
+        })
+    });
+    group.bench_function("numeric_inverse_nearest", |b| {
+        b.iter(|| {
+            for case in &stanford_cases {
+                let _ = black_box(numeric_ik::inverse_nearest(
+                    &stanford_chain,
+                    black_box(&case.pose),
+                    &case.seed,
+                    options,
                 ));
             }
         })

@@ -28,10 +28,22 @@ pub struct FanucM20ia;
 #[dh(file = "iiwa14.yaml")]
 pub struct Iiwa14;
 
-/// The Stanford arm (`stanford.yaml`, standard DH convention, prismatic joint 3, numeric IK).
+/// The Stanford arm (`stanford.yaml`, standard DH convention, prismatic joint 3, closed-form IK:
+/// axes 1 and 2 meet, so the boom's length is a quadratic and joints 1 and 2 subproblem 2).
 #[derive(dh_macro::Kinematics)]
 #[dh(file = "stanford.yaml")]
 pub struct StanfordArm;
+
+/// The Universal Robots UR5 (`ur5.yaml`, standard DH convention, axes 2, 3, 4 parallel: the
+/// three-parallel-axes closed form, up to 8 branches and ±360° on every joint).
+#[derive(dh_macro::Kinematics)]
+#[dh(file = "ur5.yaml")]
+pub struct Ur5;
+
+/// The Universal Robots UR10e (`ur10e.yaml`, standard DH convention, as the UR5).
+#[derive(dh_macro::Kinematics)]
+#[dh(file = "ur10e.yaml")]
+pub struct Ur10e;
 
 /// The Kinova Jaco2 with its curved wrist (`jaco2.yaml`, standard DH convention, 60° twists,
 /// numeric IK).

@@ -1,5 +1,5 @@
-//! The built-in robots behind one object-safe interface, for tools that take a robot by name (the `dh`
-//! command-line tool).
+//! The built-in robots, and robots described at run time ([`runtime::from_file`]), behind one
+//! object-safe interface, for tools that take a robot by name or file (the `dh` command-line tool).
 //!
 //! The kinematics traits are generic over the joint count `N`; a tool that picks a robot at run time
 //! needs one type for all of them. [`Robot`] is that type: joint vectors are slices, checked against the
@@ -13,18 +13,51 @@
 //! ```
 
 mod builtin;
-mod checks;
-mod geometry;
+pub mod runtime;
 
 use std::fmt;
 
+use dh_runtime::ik::Plan;
 use dh_runtime::nalgebra::{Isometry3, Point3};
-use dh_runtime::{Chain, Description, IkError, JointCountMismatch, Limits};
+use dh_runtime::{Chain, Description, IkError, JointCountMismatch, Limits, LoadError};
 
 use builtin::{Builtin, Texts};
-pub use checks::{ForwardCheck, InverseCheck, WRIST_SINGULARITY};
-use geometry::{branch_of, spherical_wrist, wrist_centre_in_tool};
-pub use geometry::{joint_axes, Axis, Branch};
+/// The outcome of [`Robot::check_forward`] (see [`dh_runtime::check::forward`]).
+pub use dh_runtime::check::ForwardReport as ForwardCheck;
+/// The outcome of [`Robot::check_inverse`] (see [`dh_runtime::check::inverse`]).
+pub use dh_runtime::check::InverseReport as InverseCheck;
+
+/// Round trips with |sin q5| below this are skipped by [`Robot::check_inverse`]: at the wrist
+/// singularity only q4 + q6 (or q4 − q6) is determined, so the source vector cannot be recovered.
+pub const WRIST_SINGULARITY: f64 = 1e-6;
+
+/// The configuration branch of one solution, named by its plan's family: shoulder, elbow and
+/// wrist, each one of two sides (`front`/`back`, `up`/`down`, `no-flip`/`flip` for a spherical
+/// wrist; `left`/`right`, `up`/`down`, `up`/`down` for three parallel axes). The first side of each
+/// is the side of the reference configuration (the zero configuration, with joint 5 turned by
+/// +0.3 rad off the wrist singularity), and the elbow is named as seen from the shoulder's side
+/// (Paul's PUMA indicator: with the shoulder on the other side, the same bend is the other way up).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Branch {
+    labels: [&'static str; 3],
+}
+
+impl Branch {
+    /// The shoulder's side.
+    pub fn shoulder(&self) -> &'static str {
+        self.labels[0]
+    }
+
+    /// The elbow's side.
+    pub fn elbow(&self) -> &'static str {
+        self.labels[1]
+    }
+
+    /// The wrist's side.
+    pub fn wrist(&self) -> &'static str {
+        self.labels[2]
+    }
+}
 
 /// Why a request to a built-in robot failed.
 #[derive(Debug, Clone, PartialEq)]
@@ -51,6 +84,10 @@ pub enum RobotError {
     },
     /// The inverse-kinematics solver found no answer.
     Ik(IkError),
+    /// A description file given at run time could not be read (every problem, located).
+    Description(LoadError),
+    /// A request that does not fit the robot (e.g. URDF links for a YAML file).
+    Usage(String),
 }
 
 impl fmt::Display for RobotError {
@@ -68,6 +105,16 @@ impl fmt::Display for RobotError {
                 write!(f, "joint {joint} is not a finite number")
             }
             RobotError::Ik(e) => e.fmt(f),
+            // The rendered diagnostics start with `error: `, which the tool prints itself.
+            RobotError::Description(e) => {
+                let text = e.to_string();
+                f.write_str(
+                    text.trim_end()
+                        .strip_prefix("error: ")
+                        .unwrap_or(text.trim_end()),
+                )
+            }
+            RobotError::Usage(message) => f.write_str(message),
         }
     }
 }
@@ -76,6 +123,7 @@ impl std::error::Error for RobotError {
     fn source(&self) -> Option<&(dyn std::error::Error + 'static)> {
         match self {
             RobotError::Ik(e) => Some(e),
+            RobotError::Description(e) => Some(e),
             _ => None,
         }
     }
@@ -96,10 +144,22 @@ impl From<IkError> for RobotError {
     }
 }
 
-/// A built-in robot, whatever its joint count.
+/// What computes a robot's kinematics, and what its forward kinematics is checked against, for
+/// tools to say which answered.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Backends {
+    /// Forward kinematics (`generated code`, `numeric chain (runtime description)`).
+    pub forward: &'static str,
+    /// Inverse kinematics (`closed form (generated)`, `numeric solver (runtime description)`).
+    pub inverse: &'static str,
+    /// What [`Robot::check_forward`] compares the forward kinematics with.
+    pub reference: &'static str,
+}
+
+/// A robot, built in or described at run time, whatever its joint count.
 pub trait Robot: Send + Sync {
-    /// The short name a tool takes on its command line (`kr210`).
-    fn name(&self) -> &'static str;
+    /// The short name a tool takes on its command line (`kr210`), or the file's name.
+    fn name(&self) -> &str;
 
     /// The robot's validated description (full name, DH table, limits).
     fn description(&self) -> &Description;
@@ -116,6 +176,16 @@ pub trait Robot: Send + Sync {
     /// Every solution within the joint limits, in the solver's order.
     fn inverse(&self, pose: &Isometry3<f64>) -> Result<Vec<Vec<f64>>, RobotError>;
 
+    /// One solution per configuration branch, each joint wrapped into its limits nearest 0 (see
+    /// [`InverseKinematics::inverse_branches`](dh_runtime::InverseKinematics::inverse_branches)).
+    fn inverse_branches(&self, pose: &Isometry3<f64>) -> Result<Vec<Vec<f64>>, RobotError>;
+
+    /// The closed-form plan, for a robot with `ik: closed`.
+    fn plan(&self) -> Option<&Plan>;
+
+    /// The most solutions one pose can have (the capacity of the generated solution set).
+    fn most_solutions(&self) -> usize;
+
     /// Writes the solution nearest to `current` into `out` (both of length `dof()`); allocates nothing.
     fn inverse_nearest(
         &self,
@@ -124,14 +194,25 @@ pub trait Robot: Send + Sync {
         out: &mut [f64],
     ) -> Result<(), RobotError>;
 
-    /// The simplified symbolic transforms (each link and the full chain) as plain text.
-    fn symbolic_text(&self) -> &'static str;
+    /// What computes the kinematics.
+    fn backends(&self) -> Backends;
+
+    /// Why a description that asks for the closed form (`ik: closed`) is answered by the numeric
+    /// solver, if it is: a description loaded at run time whose arm is in no closed-form family.
+    /// (A derive refuses such an arm at compile time.)
+    fn ik_fallback(&self) -> Option<&str> {
+        None
+    }
+
+    /// The simplified symbolic transforms (each link and the full chain) as plain text; `None`
+    /// without generated code (a description given at run time).
+    fn symbolic_text(&self) -> Option<&str>;
 
     /// The same in LaTeX.
-    fn symbolic_latex(&self) -> &'static str;
+    fn symbolic_latex(&self) -> Option<&str>;
 
     /// The generated Rust source, formatted.
-    fn generated_source(&self) -> &'static str;
+    fn generated_source(&self) -> Option<&str>;
 
     /// The robot's forward kinematics against its numeric chain at `samples` random joint vectors
     /// within limits drawn from `seed`.
@@ -160,32 +241,63 @@ pub trait Robot: Send + Sync {
         self.description().joints.iter().map(|j| j.limits).collect()
     }
 
-    /// The wrist centre of a tool pose (where axes 4, 5, 6 meet), for a 6R arm with a spherical wrist.
+    /// The wrist centre of a tool pose (where axes 4, 5, 6 meet), for an arm whose closed-form
+    /// plan has a spherical wrist at the end.
     fn wrist_centre(&self, pose: &Isometry3<f64>) -> Option<Point3<f64>> {
-        Some(pose * wrist_centre_in_tool(self)?)
+        self.plan()?.wrist_centre(pose)
     }
 
-    /// The wrist centre of joint values `q`, from the joint axes of its frames.
+    /// The wrist centre of joint values `q`.
     fn wrist_centre_at(&self, q: &[f64]) -> Result<Option<Point3<f64>>, RobotError> {
-        let axes = joint_axes(self, q)?;
-        Ok(spherical_wrist(self.description(), &axes))
+        Ok(self.wrist_centre(&self.forward(q)?))
     }
 
-    /// The configuration branch of a solution, for a 6R arm with a spherical wrist.
+    /// The configuration branch of a solution `q` (from the plan's steps: which of each two-way
+    /// step's outputs it is), for a robot with a closed-form plan; `None` otherwise, or where the
+    /// plan does not produce `q`.
     fn branch(&self, q: &[f64]) -> Result<Option<Branch>, RobotError> {
-        branch_of(self, q)
+        let Some(plan) = self.plan() else {
+            return Ok(None);
+        };
+        let pose = self.forward(q)?;
+        let q: [f64; 6] = q.try_into().map_err(|_| RobotError::WrongJointCount {
+            expected: 6,
+            found: q.len(),
+        })?;
+        let mut reference = [0.0; 6];
+        reference[4] = 0.3;
+        let reference_pose = self.forward(&reference)?;
+        let (Some(at), Some(zero)) = (
+            plan.branch_indices(&pose, &q),
+            plan.branch_indices(&reference_pose, &reference),
+        ) else {
+            return Ok(None);
+        };
+        let names = plan.branch_labels();
+        let shoulder_first = at[0] == zero[0];
+        let elbow_first = (at[1] == zero[1]) == shoulder_first;
+        let wrist_first = at[2] == zero[2];
+        let pick = |first: bool, (a, b): (&'static str, &'static str)| if first { a } else { b };
+        Ok(Some(Branch {
+            labels: [
+                pick(shoulder_first, names[0]),
+                pick(elbow_first, names[1]),
+                pick(wrist_first, names[2]),
+            ],
+        }))
     }
 }
 
 /// Adapts a generated robot type (`robots::Kr210`, …) to [`Robot`].
 macro_rules! generated {
-    ($name:literal, $ty:ident, $n:literal, wrist_centre: $wrist:expr) => {
-        Box::new(Builtin::<$n> {
+    ($name:literal, $ty:ident, $n:literal, plan: $plan:expr, most: $most:expr) => {
+        Box::new(Builtin::<$n, crate::$ty> {
             name: $name,
             chain: Chain::new(&crate::$ty::DESCRIPTION),
-            kinematics: Box::new(crate::$ty),
+            kinematics: crate::$ty,
             frames: |q| crate::$ty::frames(q).to_vec(),
-            wrist_centre: $wrist,
+            plan: $plan,
+            most_solutions: $most,
             texts: Texts {
                 symbolic_text: crate::$ty::SYMBOLIC_TEXT,
                 symbolic_latex: crate::$ty::SYMBOLIC_LATEX,
@@ -195,33 +307,31 @@ macro_rules! generated {
     };
 }
 
+/// A closed-form robot's plan and bound.
+macro_rules! closed {
+    ($name:literal, $ty:ident) => {
+        generated!($name, $ty, 6, plan: Some(crate::$ty::IK_PLAN), most: crate::$ty::MOST_SOLUTIONS)
+    };
+}
+
 /// The command-line names of the built-in robots, in the order [`builtin`] lists them.
-pub const NAMES: [&str; 7] = [
-    "kr210", "puma560", "irb2400", "m20ia", "iiwa14", "stanford", "jaco2",
+pub const NAMES: [&str; 9] = [
+    "kr210", "puma560", "irb2400", "m20ia", "ur5", "ur10e", "stanford", "iiwa14", "jaco2",
 ];
 
 /// The built-in robot called `name` (case-insensitive).
 pub fn find(name: &str) -> Result<Box<dyn Robot>, RobotError> {
+    let numeric = dh_runtime::numeric_ik::NUMERIC_CAPACITY;
     Ok(match name.to_ascii_lowercase().as_str() {
-        "kr210" => generated!("kr210", Kr210, 6, wrist_centre: Some(crate::Kr210::wrist_centre)),
-        "puma560" => {
-            generated!("puma560", Puma560, 6, wrist_centre: Some(crate::Puma560::wrist_centre))
-        }
-        "irb2400" => generated!(
-            "irb2400",
-            AbbIrb2400,
-            6,
-            wrist_centre: Some(crate::AbbIrb2400::wrist_centre)
-        ),
-        "m20ia" => generated!(
-            "m20ia",
-            FanucM20ia,
-            6,
-            wrist_centre: Some(crate::FanucM20ia::wrist_centre)
-        ),
-        "iiwa14" => generated!("iiwa14", Iiwa14, 7, wrist_centre: None),
-        "stanford" => generated!("stanford", StanfordArm, 6, wrist_centre: None),
-        "jaco2" => generated!("jaco2", Jaco2, 6, wrist_centre: None),
+        "kr210" => closed!("kr210", Kr210),
+        "puma560" => closed!("puma560", Puma560),
+        "irb2400" => closed!("irb2400", AbbIrb2400),
+        "m20ia" => closed!("m20ia", FanucM20ia),
+        "ur5" => closed!("ur5", Ur5),
+        "ur10e" => closed!("ur10e", Ur10e),
+        "stanford" => closed!("stanford", StanfordArm),
+        "iiwa14" => generated!("iiwa14", Iiwa14, 7, plan: None, most: numeric),
+        "jaco2" => generated!("jaco2", Jaco2, 6, plan: None, most: numeric),
         _ => {
             return Err(RobotError::UnknownRobot {
                 name: name.to_string(),
@@ -257,10 +367,32 @@ mod tests {
         assert!(matches!(find("r2d2"), Err(RobotError::UnknownRobot { .. })));
     }
 
+    /// Where axes 4 and 5 meet in the frames at `q` (modified convention: axis i is z of frame i;
+    /// standard: of frame i − 1).
+    fn axes_4_5_meet(robot: &dyn Robot, q: &[f64]) -> Point3<f64> {
+        let frames = robot.frames(q).unwrap();
+        let carrier = |i: usize| match robot.description().convention {
+            dh_runtime::Convention::Modified => i + 1,
+            dh_runtime::Convention::Standard => i,
+        };
+        let line = |i: usize| {
+            let frame = &frames[carrier(i)];
+            (
+                frame.translation.vector,
+                frame.rotation * dh_runtime::nalgebra::Vector3::z(),
+            )
+        };
+        let ((p, u), (r, v)) = (line(3), line(4));
+        let w = p - r;
+        let (b, d, e) = (u.dot(&v), u.dot(&w), v.dot(&w));
+        let s = (b * e - d) / (1.0 - b * b);
+        Point3::from(p + u * s)
+    }
+
     #[test]
     fn generated_wrist_centre_is_where_the_frames_put_axes_4_5_6() {
         let mut rng = SplitMix64::new(7);
-        for name in ["kr210", "puma560", "irb2400", "m20ia"] {
+        for name in ["kr210", "puma560", "irb2400", "m20ia", "stanford"] {
             let robot = find(name).unwrap();
             for _ in 0..200 {
                 let q: Vec<f64> = robot
@@ -268,11 +400,49 @@ mod tests {
                     .iter()
                     .map(|l| l.map_or(0.0, |l| rng.uniform(l.lower, l.upper)))
                     .collect();
-                let from_frames = robot.wrist_centre_at(&q).unwrap().unwrap();
+                let from_frames = axes_4_5_meet(robot.as_ref(), &q);
                 let from_pose = robot.wrist_centre(&robot.forward(&q).unwrap()).unwrap();
                 assert!((from_frames - from_pose).norm() < 1e-12, "{name} at {q:?}");
             }
         }
+        assert!(find("ur5")
+            .unwrap()
+            .wrist_centre(&Isometry3::identity())
+            .is_none());
+    }
+
+    #[test]
+    fn branches_are_named_by_the_plan() {
+        let kr210 = find("kr210").unwrap();
+        let mut reference = [0.0; 6];
+        reference[4] = 0.3;
+        let branch = kr210.branch(&reference).unwrap().unwrap();
+        assert_eq!(
+            (branch.shoulder(), branch.elbow(), branch.wrist()),
+            ("front", "up", "no-flip")
+        );
+        let flipped = kr210
+            .branch(&[0.0, 0.0, 0.0, 0.0, -0.3, 0.0])
+            .unwrap()
+            .unwrap();
+        assert_eq!(flipped.wrist(), "flip");
+        // Every branch of one pose gets its own labels.
+        let pose = kr210.forward(&[0.2, 0.1, -0.4, 0.3, 0.6, 0.2]).unwrap();
+        let mut seen = std::collections::HashSet::new();
+        for q in kr210.inverse_branches(&pose).unwrap() {
+            let b = kr210.branch(&q).unwrap().unwrap();
+            seen.insert((b.shoulder(), b.elbow(), b.wrist()));
+        }
+        assert_eq!(seen.len(), kr210.inverse_branches(&pose).unwrap().len());
+        let ur5 = find("ur5").unwrap();
+        let pose = ur5.forward(&[0.2, -1.1, 1.4, -0.3, 0.6, 0.2]).unwrap();
+        let mut seen = std::collections::HashSet::new();
+        for q in ur5.inverse_branches(&pose).unwrap() {
+            let b = ur5.branch(&q).unwrap().unwrap();
+            assert!(["left", "right"].contains(&b.shoulder()), "{b:?}");
+            seen.insert((b.shoulder(), b.elbow(), b.wrist()));
+        }
+        assert_eq!(seen.len(), 8);
     }
 
     #[test]

@@ -40,8 +40,7 @@ fn json(text: &str) -> Value {
 }
 
 fn kr210_chain() -> Chain {
-    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/kr210.yaml");
-    Chain::new(&Description::from_file(path).expect("kr210.yaml loads"))
+    Chain::new(&robots::Kr210::DESCRIPTION)
 }
 
 /// The pose in a JSON answer (`position`, `quaternion` x y z w).
@@ -98,12 +97,21 @@ const Q: [f64; 6] = [0.4, 0.3, -0.5, 1.2, 0.7, -0.9];
 #[test]
 fn robots_lists_every_built_in_robot() {
     let out = run_ok(&["robots"]);
-    for (name, dof) in [("kr210", 6), ("puma560", 6), ("iiwa14", 7), ("stanford", 6)] {
+    for (name, dof, ik) in [
+        ("kr210", 6, "closed"),
+        ("puma560", 6, "closed"),
+        ("ur5", 6, "closed"),
+        ("ur10e", 6, "closed"),
+        ("stanford", 6, "closed"),
+        ("iiwa14", 7, "numeric"),
+        ("jaco2", 6, "numeric"),
+    ] {
         let line = out
             .lines()
             .find(|l| l.starts_with(name))
             .unwrap_or_else(|| panic!("{name} missing from:\n{out}"));
         assert!(line.contains(&format!(" {dof} ")), "{line}");
+        assert!(line.contains(&format!(" {ik} ")), "{line}");
     }
     assert!(out.contains("KUKA KR210"));
 }
@@ -349,6 +357,56 @@ fn solve_reports_bad_lines_and_solves_the_rest() {
     assert!(rows[2][7].contains("not a number"), "{written}");
 }
 
+/// Quoted fields: a comment column whose text holds commas and quotes is one field, a quoted
+/// number is a number, and an error message with a comma comes back as one quoted field.
+#[test]
+fn solve_reads_and_writes_quoted_fields() {
+    let chain = kr210_chain();
+    let dir = temp_dir("solve-quoted");
+    let pose = pose_args(&chain.end_pose(&Q).unwrap());
+    let quoted: Vec<String> = pose.iter().map(|v| format!("\"{v}\"")).collect();
+    let text = format!(
+        "note,x,y,z,qx,qy,qz,qw\n\
+         \"shelf, top \"\"A\"\"\",{}\n\
+         plain,{}\n\
+         \"bad\",1,2,\"1,5\",0,0,0,1\n",
+        pose.join(","),
+        quoted.join(",")
+    );
+    let poses = dir.join("poses.csv");
+    std::fs::write(&poses, text).unwrap();
+    let start: Vec<String> = Q.iter().map(|v| v.to_string()).collect();
+    let output = dh()
+        .args(["solve", "kr210"])
+        .arg(&poses)
+        .arg("--start")
+        .args(&start)
+        .output()
+        .unwrap();
+    assert!(!output.status.success());
+    let stderr = String::from_utf8_lossy(&output.stderr);
+    assert!(
+        stderr.contains("poses.csv:4: column `z`: `1,5` is not a number"),
+        "{stderr}"
+    );
+    assert!(stderr.contains("2 of 3 poses solved, 1 failed"), "{stderr}");
+
+    let stdout = String::from_utf8_lossy(&output.stdout);
+    let mut reader = csv::Reader::from_reader(stdout.as_bytes());
+    let rows: Vec<csv::StringRecord> = reader.records().map(Result::unwrap).collect();
+    assert_eq!(rows.len(), 3, "{stdout}");
+    for row in &rows[..2] {
+        let q: Vec<f64> = (1..7).map(|i| row[i].parse().unwrap()).collect();
+        assert!(max_difference(&q, &Q) < 1e-9, "{stdout}");
+    }
+    assert_eq!(&rows[2][0], "4");
+    assert_eq!(&rows[2][7], "column `z`: `1,5` is not a number");
+    assert!(
+        stdout.contains("\"column `z`: `1,5` is not a number\""),
+        "the comma keeps the message quoted: {stdout}"
+    );
+}
+
 #[test]
 fn solve_without_header_writes_to_stdout() {
     let chain = kr210_chain();
@@ -461,6 +519,12 @@ fn check_holds_the_generated_code_against_the_chain() {
     assert!(inverse["worst_position"].as_f64().unwrap() < 1e-9);
     let text = run_ok(&["check", "puma560", "--samples", "100"]);
     assert!(text.contains("source found in"), "{text}");
+    for robot in ["ur5", "ur10e", "stanford"] {
+        let out = json(&run_ok(&["check", robot, "--samples", "300", "--json"]));
+        assert_eq!(out["ik"], "closed-form", "{robot}");
+        assert_eq!(out["inverse"]["misses"], 0, "{robot}");
+        assert_eq!(out["inverse"]["errors"], 0, "{robot}");
+    }
 }
 
 /// A minimal well-formedness check: every tag closed in order, nothing after the root.
@@ -485,6 +549,55 @@ fn assert_well_formed_svg(path: &std::path::Path) {
     }
     assert!(open.is_empty(), "unclosed {open:?} in {}", path.display());
     assert!(rest.trim().is_empty());
+}
+
+#[test]
+fn demo_runs_the_task_many_times_without_a_failure() {
+    let dir = temp_dir("demo-runs");
+    let out = run_ok(&["demo", "--runs", "20", "--out", dir.to_str().unwrap()]);
+    assert!(out.contains("20 runs (seed 1)"), "{out}");
+    assert!(out.contains("0 IK failures"), "{out}");
+    assert!(out.contains("wrist 4-6"), "{out}");
+
+    // One CSV row per run, every slot visited, every error at rounding level.
+    let csv = std::fs::read_to_string(dir.join("runs.csv")).unwrap();
+    let mut lines = csv.lines();
+    let header: Vec<&str> = lines.next().unwrap().split(',').collect();
+    let column = |name: &str| header.iter().position(|h| *h == name).unwrap();
+    let rows: Vec<Vec<&str>> = lines.map(|l| l.split(',').collect()).collect();
+    assert_eq!(rows.len(), 20);
+    let mut slots = std::collections::BTreeSet::new();
+    for row in &rows {
+        assert_eq!(row.len(), header.len());
+        let number = |name: &str| -> f64 { row[column(name)].parse().unwrap() };
+        assert_eq!(number("failures"), 0.0);
+        for error in ["worst_position", "worst_orientation", "worst_wrist_centre"] {
+            assert!(number(error) <= 1e-12, "{error} {}", number(error));
+        }
+        assert!(number("travel_nearest_joint_4") <= number("travel_first_joint_4") + 1e-9);
+        slots.insert(row[column("slot")].to_string());
+    }
+    assert_eq!(slots.len(), 9);
+    assert_well_formed_svg(&dir.join("runs.svg"));
+
+    let summary = json(&run_ok(&[
+        "demo",
+        "--runs",
+        "9",
+        "--json",
+        "--out",
+        dir.to_str().unwrap(),
+    ]));
+    assert_eq!(summary["runs"], 9);
+    assert_eq!(summary["poses"], 9 * 1201);
+    assert_eq!(summary["failures"]["nearest"], 0);
+    assert_eq!(summary["failures"]["first"], 0);
+    assert!(summary["worst"]["end_effector_position"].as_f64().unwrap() <= 1e-12);
+    assert!(summary["travel"]["nearest"]["joint_6"].as_f64().unwrap() > 0.0);
+    for slot in summary["slots"].as_array().unwrap() {
+        assert_eq!(slot["runs"], 1);
+    }
+    assert!(run_err(&["demo", "--json"]).contains("--runs"));
 }
 
 #[test]
@@ -552,4 +665,259 @@ fn demo_writes_csv_and_svg_and_reports() {
         stderr.contains(&format!("{0} of {0} poses solved", rows.len())),
         "{stderr}"
     );
+}
+
+/// A repository path from this crate's directory.
+fn repo(path: &str) -> String {
+    format!("{}/../{path}", env!("CARGO_MANIFEST_DIR"))
+}
+
+/// The number in `text` right after `label` (`3.4e-15` of `... label 3.4e-15 m`).
+fn number_after(text: &str, label: &str) -> f64 {
+    let rest = &text[text
+        .find(label)
+        .unwrap_or_else(|| panic!("no `{label}` in {text}"))
+        + label.len()..];
+    let word: String = rest
+        .trim_start()
+        .chars()
+        .take_while(|c| !c.is_whitespace() && *c != ',')
+        .collect();
+    word.parse()
+        .unwrap_or_else(|_| panic!("`{word}` is not a number in {text}"))
+}
+
+#[test]
+fn import_writes_the_kr210_table_and_prints_its_check() {
+    let dir = temp_dir("import");
+    let out = dir.join("kr210.yaml");
+    let printed = run_ok(&[
+        "import",
+        &repo("tests/urdf/kr210.urdf"),
+        "--base",
+        "base_link",
+        "--tip",
+        "gripper_link",
+        "--name",
+        "KUKA KR210",
+        "-o",
+        out.to_str().unwrap(),
+    ]);
+    assert!(
+        printed.contains(
+            "6 joints from `base_link` to `gripper_link`, modified convention, ik: closed"
+        ),
+        "{printed}"
+    );
+    let position = number_after(&printed, "within limits:");
+    let orientation = number_after(&printed, "m,");
+    assert!(position <= 1e-12 && orientation <= 1e-12, "{printed}");
+    let imported = Description::from_file(&out).expect("the written YAML loads");
+    let written = Description::from_file(repo("robots/kr210.yaml")).unwrap();
+    let table = |d: &Description| -> Vec<[f64; 4]> {
+        d.joints
+            .iter()
+            .map(|j| [j.alpha, j.a, j.d, j.theta])
+            .collect()
+    };
+    assert_eq!(table(&imported), table(&written));
+    assert_eq!(imported.tool, written.tool);
+    assert_eq!(imported.name, "KUKA KR210");
+
+    // The standard convention, to standard output, the check on standard error.
+    let output = dh()
+        .args([
+            "import",
+            &repo("tests/urdf/kr210.urdf"),
+            "--base",
+            "base_link",
+            "--tip",
+            "gripper_link",
+            "--convention",
+            "standard",
+        ])
+        .output()
+        .unwrap();
+    assert!(output.status.success());
+    let yaml = String::from_utf8(output.stdout).unwrap();
+    assert!(yaml.contains("convention: standard"), "{yaml}");
+    assert!(Description::from_yaml_str(&yaml, "stdout").is_ok());
+    assert!(String::from_utf8(output.stderr)
+        .unwrap()
+        .contains("check: worst FK difference"));
+}
+
+#[test]
+fn import_refuses_a_branching_tree_without_a_tip_and_lists_the_leaves() {
+    let stderr = run_err(&["import", &repo("tests/urdf/kr210.urdf")]);
+    assert!(
+        stderr.contains("2 leaves, `right_gripper_finger_link`, `left_gripper_finger_link`"),
+        "{stderr}"
+    );
+    assert!(stderr.contains("kr210.urdf:2:2"), "{stderr}");
+}
+
+/// `dh fk --file` with the KR210's YAML (and its URDF) gives the built-in robot's poses.
+#[test]
+fn fk_with_a_file_agrees_with_the_built_in_robot() {
+    let q: Vec<String> = Q.iter().map(|v| v.to_string()).collect();
+    let q: Vec<&str> = q.iter().map(String::as_str).collect();
+    let built_in =
+        pose_of(&json(&run_ok(&[&["fk", "kr210"][..], &q, &["--json"]].concat()))["pose"]);
+    let yaml = repo("robots/kr210.yaml");
+    let urdf = repo("tests/urdf/kr210.urdf");
+    let files: [&[&str]; 2] = [
+        &["--file", &yaml],
+        &[
+            "--file",
+            &urdf,
+            "--base",
+            "base_link",
+            "--tip",
+            "gripper_link",
+        ],
+    ];
+    for file in files {
+        let answer = json(&run_ok(&[&["fk"][..], file, &q, &["--json"]].concat()));
+        assert_eq!(answer["forward"], "numeric chain (runtime description)");
+        let pose = pose_of(&answer["pose"]);
+        let (position, orientation) = dh_runtime::pose::pose_error(&pose, &built_in);
+        assert!(
+            position <= 1e-12 && orientation <= 1e-12,
+            "{file:?}: {position:e} {orientation:e}"
+        );
+    }
+    let text = run_ok(&[&["fk", "--file", &yaml][..], &q].concat());
+    assert!(
+        text.contains("FK: numeric chain (runtime description)"),
+        "{text}"
+    );
+    let stderr = run_err(&["fk", "kr210", "--file", &yaml, "0", "0", "0", "0", "0", "0"]);
+    assert!(
+        stderr.contains("is not a joint value") || stderr.contains("not both"),
+        "{stderr}"
+    );
+}
+
+/// `dh ik --file` answers with the closed form interpreted at run time and says so: the same
+/// solutions as the built-in robot's generated solver, and the same nearest one.
+#[test]
+fn ik_with_a_file_agrees_with_the_built_in_robot() {
+    let pose = kr210_chain().end_pose(&Q).unwrap();
+    let pose = pose_args(&pose);
+    let pose: Vec<&str> = pose.iter().map(String::as_str).collect();
+    let near: Vec<String> = Q.iter().map(|v| (v + 0.05).to_string()).collect();
+    let near: Vec<&str> = near.iter().map(String::as_str).collect();
+    let ask = |robot: &[&str]| {
+        json(&run_ok(
+            &[
+                &["ik"][..],
+                robot,
+                &["--pose"],
+                &pose,
+                &["--nearest"],
+                &near,
+                &["--json"],
+            ]
+            .concat(),
+        ))
+    };
+    let built_in = ask(&["kr210"]);
+    let yaml = repo("robots/kr210.yaml");
+    let from_file = ask(&["--file", &yaml]);
+    assert_eq!(
+        from_file["ik"],
+        "closed form (the plan interpreted at run time)"
+    );
+    let expected = joints_of(&built_in["nearest"]["joints"]);
+    let nearest = joints_of(&from_file["nearest"]["joints"]);
+    assert!(max_difference(&expected, &Q) < 1e-12);
+    assert!(
+        max_difference(&nearest, &expected) <= 1e-12,
+        "{nearest:?} vs {expected:?}"
+    );
+    let all = |answer: &Value| -> Vec<Vec<f64>> {
+        answer["solutions"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|s| joints_of(&s["joints"]))
+            .collect()
+    };
+    let (generated, interpreted) = (all(&built_in), all(&from_file));
+    assert_eq!(generated.len(), interpreted.len());
+    for (a, b) in generated.iter().zip(&interpreted) {
+        assert!(max_difference(a, b) <= 1e-12, "{a:?} vs {b:?}");
+    }
+    let text = run_ok(&[&["ik", "--file", &yaml, "--pose"][..], &pose].concat());
+    assert!(
+        text.contains("IK: closed form (the plan interpreted at run time)"),
+        "{text}"
+    );
+}
+
+/// A file that asks for the closed form of an arm in no family is answered by the numeric solver,
+/// and the tool says why.
+#[test]
+fn ik_with_a_file_outside_the_families_falls_back_to_the_numeric_solver() {
+    let yaml = repo("tests/compile/ui/fail/not_spherical_wrist.yaml");
+    let text = run_ok(&[
+        "ik",
+        "--file",
+        &yaml,
+        "--rpy",
+        // the numeric chain's pose at q = (0.1, 0.2, 0.3, 0.4, 0.5, 0.6), rounded
+        "-0.659952",
+        "-0.272593",
+        "-0.238701",
+        "2.820561",
+        "-1.163894",
+        "-1.450751",
+    ]);
+    assert!(
+        text.contains("IK: numeric solver (runtime description)"),
+        "{text}"
+    );
+    assert!(
+        text.contains("(the file asks for `ik: closed`, but"),
+        "{text}"
+    );
+}
+
+#[test]
+fn show_and_check_take_a_file() {
+    let urdf = repo("tests/urdf/ur5.urdf");
+    let shown = run_ok(&[
+        "show",
+        "--file",
+        &urdf,
+        "--base",
+        "base_link",
+        "--tip",
+        "tool0",
+    ]);
+    assert!(shown.contains("shoulder_pan_joint"), "{shown}");
+    assert!(shown.contains("the numeric transforms at q = 0"), "{shown}");
+    assert!(shown.contains("T_0_tool(0)"), "{shown}");
+    let stderr = run_err(&[
+        "show", "--file", &urdf, "--tip", "tool0", "--format", "rust",
+    ]);
+    assert!(stderr.contains("come from the derive"), "{stderr}");
+    let checked = json(&run_ok(&[
+        "check",
+        "--file",
+        &urdf,
+        "--base",
+        "base_link",
+        "--tip",
+        "tool0",
+        "--samples",
+        "200",
+        "--json",
+    ]));
+    assert_eq!(checked["backends"]["reference"], "the URDF chain");
+    assert!(checked["forward"]["worst_position"].as_f64().unwrap() <= 1e-12);
+    assert!(checked["forward"]["worst_orientation"].as_f64().unwrap() <= 1e-12);
+    let stderr = run_err(&["check", "--file", &repo("tests/urdf/missing.urdf")]);
+    assert!(stderr.contains("cannot read the URDF file"), "{stderr}");
 }

@@ -11,6 +11,8 @@ use dh_runtime::check::{self, random_joints};
 use dh_runtime::pose::pose_error;
 use dh_runtime::rng::SplitMix64;
 use dh_runtime::{Chain, Convention, Description, FixedChain};
+use dh_tests::parse;
+use robots::{Kr210, Puma560};
 
 const KR210_STANDARD: &str = "
 name: KR210 in the standard convention
@@ -76,15 +78,6 @@ tool:
   - rx: 0.3
 ";
 
-fn robot_file(name: &str) -> Description {
-    let path = format!("{}/../robots/{name}", env!("CARGO_MANIFEST_DIR"));
-    Description::from_file(&path).unwrap_or_else(|e| panic!("{e}"))
-}
-
-fn parse(source: &str, origin: &str) -> Description {
-    Description::from_yaml_str(source, origin).unwrap_or_else(|e| panic!("{e}"))
-}
-
 /// End poses, tool frames and Jacobians of `a` and `b` agree at 1000 random joint vectors.
 fn assert_same_kinematics<const N: usize>(a: &Description, b: &Description) {
     assert_ne!(
@@ -125,14 +118,14 @@ fn assert_same_kinematics<const N: usize>(a: &Description, b: &Description) {
 
 #[test]
 fn kr210_modified_equals_kr210_standard() {
-    let modified = robot_file("kr210.yaml");
+    let modified = Kr210::DESCRIPTION;
     assert_eq!(modified.convention, Convention::Modified);
     assert_same_kinematics::<6>(&modified, &parse(KR210_STANDARD, "KR210_STANDARD"));
 }
 
 #[test]
 fn puma560_standard_equals_puma560_modified() {
-    let standard = robot_file("puma560.yaml");
+    let standard = Puma560::DESCRIPTION;
     assert_eq!(standard.convention, Convention::Standard);
     assert_same_kinematics::<6>(&standard, &parse(PUMA560_MODIFIED, "PUMA560_MODIFIED"));
 }
@@ -149,7 +142,7 @@ fn irregular_arm_agrees_in_both_conventions() {
 fn frames_differ_between_conventions_but_base_and_tool_agree() {
     // The KR210 written both ways: intermediate frames are placed differently (so the test above is
     // not comparing a chain with itself), while frame 0 and the tool frame coincide.
-    let modified = Chain::new(&robot_file("kr210.yaml"));
+    let modified = Chain::new(&Kr210::DESCRIPTION);
     let standard = Chain::new(&parse(KR210_STANDARD, "KR210_STANDARD"));
     let q = [0.1, 0.2, -0.3, 0.4, 0.5, -0.6];
     let (a, b) = (modified.frames(&q).unwrap(), standard.frames(&q).unwrap());

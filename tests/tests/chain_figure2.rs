@@ -3,11 +3,11 @@
 //! gripper correction built from them.
 
 use dh_runtime::nalgebra::{Isometry3, Matrix4};
-use dh_runtime::{Chain, Description};
+use dh_runtime::Chain;
+use robots::Kr210;
 
 fn kr210() -> Chain {
-    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/../robots/kr210.yaml");
-    Chain::new(&Description::from_file(path).expect("robots/kr210.yaml loads"))
+    Chain::new(&Kr210::DESCRIPTION)
 }
 
 /// The write-up's simplified T_{i-1,i} for row `index` (0-based) at joint value `q`.

@@ -6,7 +6,8 @@ use dh_runtime::check::random_joints;
 use dh_runtime::nalgebra::{Isometry3, Translation3, Unit, UnitQuaternion, Vector3};
 use dh_runtime::pose::pose_error;
 use dh_runtime::rng::SplitMix64;
-use dh_runtime::{Chain, Description};
+use dh_runtime::Chain;
+use robots::Kr210;
 
 /// (origin xyz, rotation axis) of the KR210 URDF's joints 1 to 6, base_link at the origin.
 const URDF_JOINTS: [([f64; 3], [f64; 3]); 6] = [
@@ -36,8 +37,7 @@ fn urdf_pose(q: &[f64; 6]) -> Isometry3<f64> {
 
 #[test]
 fn kr210_chain_equals_the_urdf_over_1000_random_joint_vectors() {
-    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/../robots/kr210.yaml");
-    let chain = Chain::new(&Description::from_file(path).expect("robots/kr210.yaml loads"));
+    let chain = Chain::new(&Kr210::DESCRIPTION);
     let mut rng = SplitMix64::new(210);
     let (mut worst_position, mut worst_orientation) = (0.0f64, 0.0f64);
     for _ in 0..1000 {
@@ -56,8 +56,7 @@ fn kr210_chain_equals_the_urdf_over_1000_random_joint_vectors() {
 #[test]
 fn zero_pose_is_the_urdf_gripper_position() {
     // Sum of the URDF origins at q = 0: x 0.35 + 0.96 + 0.54 + 0.193 + 0.11, z 0.33 + 0.42 + 1.25 − 0.054.
-    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/../robots/kr210.yaml");
-    let chain = Chain::new(&Description::from_file(path).unwrap());
+    let chain = Chain::new(&Kr210::DESCRIPTION);
     let pose = chain.end_pose(&[0.0; 6]).unwrap();
     let expected = Vector3::new(2.153, 0.0, 1.946);
     assert!(

@@ -2,26 +2,15 @@
 //! vectors within the limits per robot, worst position error ≤ 1e-14 m and worst orientation error
 //! (the angle of R_genᵀ·R_chain) ≤ 1e-14 rad.
 
-use dh_runtime::{check, Chain, ForwardKinematics};
+use dh_runtime::{Description, ForwardKinematics};
+use dh_tests::assert_forward;
 use robots::{AbbIrb2400, FanucM20ia, Iiwa14, Jaco2, Kr210, Puma560, StanfordArm};
 
 const SAMPLES: usize = 100_000;
-const POSITION: f64 = 1e-14;
-const ORIENTATION: f64 = 1e-14;
+const TOLERANCE: (f64, f64) = (1e-14, 1e-14);
 
-fn assert_accurate<const N: usize>(
-    robot: &impl ForwardKinematics<N>,
-    description: &dh_runtime::Description,
-) {
-    let chain = Chain::new(description);
-    let report = check::forward(robot, &chain, SAMPLES, 0x0f0e_0d0c).expect("joint count matches");
-    println!("{}: {report}", description.name);
-    assert_eq!(report.samples, SAMPLES);
-    assert!(
-        report.within(POSITION, ORIENTATION),
-        "{}: {report}",
-        description.name
-    );
+fn assert_accurate<const N: usize>(robot: &impl ForwardKinematics<N>, description: &Description) {
+    assert_forward(robot, description, SAMPLES, 0x0f0e_0d0c, TOLERANCE);
 }
 
 #[test]

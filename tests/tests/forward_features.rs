@@ -2,8 +2,8 @@
 //! (`forward_features.yaml`), held against the numeric chain: forward, frames and link transforms.
 
 use dh_runtime::pose::pose_error;
-use dh_runtime::rng::SplitMix64;
-use dh_runtime::{check, Chain, ForwardKinematics};
+use dh_runtime::ForwardKinematics;
+use dh_tests::{assert_forward, assert_frames_and_links};
 
 /// The feature test arm.
 #[derive(dh_macro::Kinematics)]
@@ -12,33 +12,25 @@ struct Features;
 
 #[test]
 fn forward_matches_the_chain() {
-    let chain = Chain::new(&Features::DESCRIPTION);
-    let report = check::forward(&Features, &chain, 100_000, 3).unwrap();
-    println!("{report}");
-    assert!(report.within(1e-14, 1e-14), "{report}");
+    assert_forward(
+        &Features,
+        &Features::DESCRIPTION,
+        100_000,
+        3,
+        (1e-14, 1e-14),
+    );
 }
 
 #[test]
 fn frames_and_links_match_the_chain() {
-    let chain = Chain::new(&Features::DESCRIPTION);
-    let mut rng = SplitMix64::new(11);
-    for _ in 0..10_000 {
-        let q: [f64; 5] = check::random_joints(&chain, &mut rng).unwrap();
-        for (generated, reference) in Features::frames(&q).iter().zip(chain.frames(&q).unwrap()) {
-            let (p, o) = pose_error(generated, &reference);
-            assert!(
-                p <= 1e-14 && o <= 1e-14,
-                "frame at {q:?}: {p:e} m, {o:e} rad"
-            );
-        }
-        for (i, generated) in Features::link_transforms(&q).iter().enumerate() {
-            let (p, o) = pose_error(generated, &chain.link_transform(i, q[i]).unwrap());
-            assert!(
-                p <= 1e-14 && o <= 1e-14,
-                "link {i} at {q:?}: {p:e} m, {o:e} rad"
-            );
-        }
-    }
+    assert_frames_and_links(
+        &Features::DESCRIPTION,
+        Features::frames,
+        Features::link_transforms,
+        10_000,
+        11,
+        1e-14,
+    );
 }
 
 #[test]

@@ -5,18 +5,11 @@ use dh_runtime::nalgebra::{Isometry3, Matrix3};
 use dh_runtime::pose::pose_error;
 use dh_runtime::rng::SplitMix64;
 use dh_runtime::{check, Chain, Description, ForwardKinematics};
+use dh_tests::{assert_frames_and_links, robot_file};
 use robots::{Iiwa14, Jaco2, Kr210, Puma560, StanfordArm};
 
 const SAMPLES: usize = 10_000;
 const TOLERANCE: f64 = 1e-14;
-
-fn worst(a: &[Isometry3<f64>], b: &[Isometry3<f64>]) -> (f64, f64) {
-    assert_eq!(a.len(), b.len());
-    a.iter().zip(b).fold((0.0, 0.0), |(p, o), (x, y)| {
-        let (dp, dorient) = pose_error(x, y);
-        (f64::max(p, dp), f64::max(o, dorient))
-    })
-}
 
 /// `frames` and `link_transforms` agree with the chain's frames and link transforms.
 fn frames_and_links_match<const N: usize, const F: usize>(
@@ -24,24 +17,7 @@ fn frames_and_links_match<const N: usize, const F: usize>(
     frames: fn(&[f64; N]) -> [Isometry3<f64>; F],
     links: fn(&[f64; N]) -> [Isometry3<f64>; N],
 ) {
-    assert_eq!(F, N + 2);
-    let chain = Chain::new(description);
-    let mut rng = SplitMix64::new(42);
-    let mut errors = (0.0_f64, 0.0_f64);
-    for _ in 0..SAMPLES {
-        let q: [f64; N] = check::random_joints(&chain, &mut rng).unwrap();
-        let reference_links: Vec<_> = (0..N)
-            .map(|i| chain.link_transform(i, q[i]).unwrap())
-            .collect();
-        let (p1, o1) = worst(&frames(&q), &chain.frames(&q).unwrap());
-        let (p2, o2) = worst(&links(&q), &reference_links);
-        errors = (errors.0.max(p1).max(p2), errors.1.max(o1).max(o2));
-    }
-    println!(
-        "{}: frames/links worst {:.3e} m, {:.3e} rad",
-        description.name, errors.0, errors.1
-    );
-    assert!(errors.0 <= TOLERANCE && errors.1 <= TOLERANCE, "{errors:?}");
+    assert_frames_and_links(description, frames, links, SAMPLES, 42, TOLERANCE);
 }
 
 #[test]
@@ -126,7 +102,6 @@ fn constants_describe_the_robot() {
 
 #[test]
 fn description_constant_equals_the_yaml_file() {
-    let dir = concat!(env!("CARGO_MANIFEST_DIR"), "/../robots/");
     for (file, constant) in [
         ("kr210.yaml", &Kr210::DESCRIPTION),
         ("puma560.yaml", &Puma560::DESCRIPTION),
@@ -134,8 +109,7 @@ fn description_constant_equals_the_yaml_file() {
         ("stanford.yaml", &StanfordArm::DESCRIPTION),
         ("iiwa14.yaml", &Iiwa14::DESCRIPTION),
     ] {
-        let loaded = Description::from_file(format!("{dir}{file}")).unwrap();
-        assert_eq!(&loaded, constant, "{file}");
+        assert_eq!(&robot_file(file), constant, "{file}");
     }
 }
 
@@ -143,7 +117,7 @@ fn description_constant_equals_the_yaml_file() {
 fn generated_source_is_readable_rust() {
     let source = Kr210::GENERATED_SOURCE;
     assert!(
-        source.contains("let (s23, c23) = ::dh_runtime::trig::sin_cos(q[1] + q[2]);"),
+        source.contains("let (s23, c23) = ::dh_runtime::__private::sin_cos(q[1] + q[2]);"),
         "{source}"
     );
     assert!(source.contains("impl ::dh_runtime::ForwardKinematics<6> for Kr210"));

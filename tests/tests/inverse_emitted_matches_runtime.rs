@@ -1,14 +1,16 @@
-//! The solver the macro emits (straight-line, constants folded, verified from sines and cosines)
-//! against the runtime reference `SphericalWristArm::solve` on the same arm: the same solutions in
-//! the same order within 1e-12, the same nearest solution, the same errors, on random poses of
-//! every closed-form robot — reachable ones (some at the wrist and shoulder singularities), random
-//! orientations at random positions (many out of reach or blocked by the limits) and far ones.
+//! The solver the macro emits (its `const` plan run by the inlined interpreter, constants folded,
+//! branches verified by the generated forward kinematics from their sines and cosines) against
+//! the same plan built and interpreted at run time (`dh_runtime::ik::ClosedForm`, verified by the
+//! numeric chain): the same solutions in the same order within 1e-12, the same nearest solution,
+//! the same errors, on random poses of every closed-form robot — reachable ones (some at the wrist
+//! and shoulder singularities), random orientations at random positions (many out of reach or
+//! blocked by the limits) and far ones.
 
-use dh_runtime::ik::SphericalWristArm;
-use dh_runtime::nalgebra::{Isometry3, Matrix3, Translation3, UnitQuaternion, Vector3};
+use dh_runtime::ik::ClosedForm;
+use dh_runtime::nalgebra::{Isometry3, Translation3, UnitQuaternion, Vector3};
 use dh_runtime::rng::SplitMix64;
-use dh_runtime::{ForwardKinematics, IkError, InverseKinematics};
-use robots::{AbbIrb2400, FanucM20ia, Kr210, Puma560};
+use dh_runtime::{Description, ForwardKinematics, IkError, InverseKinematics};
+use robots::{AbbIrb2400, FanucM20ia, Kr210, Puma560, StanfordArm, Ur10e, Ur5};
 
 /// A non-orthogonal wrist with free joints (`inverse_emitted/tilted_wrist.yaml`).
 #[derive(dh_macro::Kinematics)]
@@ -34,8 +36,6 @@ const AGREEMENT: f64 = 1e-12;
 /// joints are compared.
 const LOOSE: f64 = 1e-8;
 const NEAR_WRIST_SINGULAR: f64 = 1e-6;
-
-type Parts = fn(&[f64; 6]) -> (Matrix3<f64>, Vector3<f64>);
 
 fn random_pose(rng: &mut SplitMix64, reach: f64) -> Isometry3<f64> {
     let axis = Vector3::new(
@@ -114,17 +114,35 @@ fn same_solution<K: ForwardKinematics<6>>(robot: &K, a: &[f64; 6], b: &[f64; 6])
     joints_agree && position <= AGREEMENT && angle <= AGREEMENT
 }
 
-fn agree<K>(robot: &K, geometry: &SphericalWristArm, parts: Parts, name: &str, seed: u64)
+fn limits_of(description: &Description) -> [Option<(f64, f64)>; 6] {
+    std::array::from_fn(|j| description.joints[j].limits.map(|l| (l.lower, l.upper)))
+}
+
+/// How far the arm reaches from the base origin at most (for random poses around it).
+fn reach_of(description: &Description) -> f64 {
+    let chain = dh_runtime::Chain::new(description);
+    let mut rng = SplitMix64::new(3);
+    (0..200)
+        .map(|_| {
+            let q: [f64; 6] = dh_runtime::check::random_joints(&chain, &mut rng).unwrap();
+            chain.end_pose(&q).unwrap().translation.vector.norm()
+        })
+        .fold(0.0, f64::max)
+}
+
+fn agree<K>(robot: &K, description: &Description, name: &str, seed: u64)
 where
     K: InverseKinematics<6> + ForwardKinematics<6>,
 {
+    let runtime = ClosedForm::new(description).unwrap();
+    let limits = limits_of(description);
     let mut rng = SplitMix64::new(seed);
-    let reach = geometry.elbow_reach.1 + 0.5;
+    let reach = reach_of(description) + 0.5;
     let (mut solved, mut failed, mut conditioned) = (0, 0, 0);
     for n in 0..POSES {
         let pose = match n % 4 {
             0 | 1 => {
-                let mut q = random_joints(&geometry.limits, &mut rng);
+                let mut q = random_joints(&limits, &mut rng);
                 if n % 40 == 1 {
                     q[4] = 0.0; // wrist singularity
                 }
@@ -134,7 +152,7 @@ where
             _ => random_pose(&mut rng, 1e3 * reach),
         };
         let emitted = robot.inverse(&pose);
-        let reference = geometry.solve(&pose, &[0.0; 6], parts);
+        let reference = runtime.inverse(&pose);
         match (&emitted, &reference) {
             (Ok(e), Ok(r)) => {
                 solved += 1;
@@ -156,9 +174,9 @@ where
         }
 
         // Nearest to a random seed (which is also the seed of the singular joints).
-        let current = random_joints(&geometry.limits, &mut rng);
+        let current = random_joints(&limits, &mut rng);
         let emitted = robot.inverse_nearest(&pose, &current);
-        let reference = geometry.solve_nearest(&pose, &current, &[1.0; 6], parts);
+        let reference = runtime.inverse_nearest(&pose, &current);
         match (&emitted, &reference) {
             (Ok(e), Ok(r)) => assert!(
                 same_solution(robot, e, r),
@@ -179,76 +197,87 @@ where
     );
 }
 
+fn load(file: &str) -> Description {
+    let path = format!("{}/../robots/{file}", env!("CARGO_MANIFEST_DIR"));
+    Description::from_file(&path).unwrap()
+}
+
+fn local(file: &str) -> Description {
+    let path = format!(
+        "{}/tests/inverse_emitted/{file}",
+        env!("CARGO_MANIFEST_DIR")
+    );
+    Description::from_file(&path).unwrap()
+}
+
 #[test]
 fn kr210() {
-    agree(
-        &Kr210,
-        &Kr210::INVERSE_GEOMETRY,
-        Kr210::forward_parts,
-        "KR210",
-        1,
-    );
+    agree(&Kr210, &load("kr210.yaml"), "KR210", 1);
 }
 
 #[test]
 fn puma560() {
-    agree(
-        &Puma560,
-        &Puma560::INVERSE_GEOMETRY,
-        Puma560::forward_parts,
-        "PUMA 560",
-        2,
-    );
+    agree(&Puma560, &load("puma560.yaml"), "PUMA 560", 2);
 }
 
 #[test]
 fn irb2400() {
-    agree(
-        &AbbIrb2400,
-        &AbbIrb2400::INVERSE_GEOMETRY,
-        AbbIrb2400::forward_parts,
-        "IRB 2400",
-        3,
-    );
+    agree(&AbbIrb2400, &load("irb2400.yaml"), "IRB 2400", 3);
 }
 
 #[test]
 fn m20ia() {
-    agree(
-        &FanucM20ia,
-        &FanucM20ia::INVERSE_GEOMETRY,
-        FanucM20ia::forward_parts,
-        "M-20iA",
-        4,
-    );
+    agree(&FanucM20ia, &load("m20ia.yaml"), "M-20iA", 4);
+}
+
+#[test]
+fn ur5() {
+    agree(&Ur5, &load("ur5.yaml"), "UR5", 8);
+}
+
+#[test]
+fn ur10e() {
+    agree(&Ur10e, &load("ur10e.yaml"), "UR10e", 9);
+}
+
+#[test]
+fn stanford() {
+    agree(&StanfordArm, &load("stanford.yaml"), "Stanford", 10);
 }
 
 #[test]
 fn tilted_wrist() {
-    let geometry = &TiltedWrist::INVERSE_GEOMETRY;
-    assert!(!geometry.half_turn_flip && geometry.limits[0].is_none());
-    agree(
-        &TiltedWrist,
-        geometry,
-        TiltedWrist::forward_parts,
-        "tilted wrist",
-        6,
-    );
+    let description = local("tilted_wrist.yaml");
+    let dh_runtime::__private::Family::Spherical(plan) = TiltedWrist::IK_PLAN.family else {
+        panic!("a spherical wrist");
+    };
+    assert!(!plan.wrist.orthogonal && TiltedWrist::IK_PLAN.limits[0].is_none());
+    agree(&TiltedWrist, &description, "tilted wrist", 6);
 }
 
 #[test]
 fn mirrored() {
-    let geometry = &Mirrored::INVERSE_GEOMETRY;
-    assert!(geometry.parallel_sign < 0.0 && !geometry.shoulder_half_turn);
-    agree(&Mirrored, geometry, Mirrored::forward_parts, "mirrored", 7);
+    let description = local("mirrored.yaml");
+    let dh_runtime::__private::Family::Spherical(plan) = Mirrored::IK_PLAN.family else {
+        panic!("a spherical wrist");
+    };
+    let dh_runtime::__private::Position::Parallel {
+        elbow, shoulder, ..
+    } = plan.position
+    else {
+        panic!("parallel axes 2 and 3");
+    };
+    assert!(elbow.parallel_sign < 0.0 && !shoulder.half_turn);
+    agree(&Mirrored, &description, "mirrored", 7);
 }
 
 /// Poses with the wrist centre on axis 1 (shoulder singularity): both keep joint 1 at the seed.
 #[test]
 fn shoulder_singular_poses_agree() {
     let mut rng = SplitMix64::new(5);
-    let geometry = &Kr210::INVERSE_GEOMETRY;
-    let in_tool = Vector3::from(geometry.wrist_centre_in_tool);
+    let runtime = ClosedForm::new(&load("kr210.yaml")).unwrap();
+    let limits = limits_of(&load("kr210.yaml"));
+    let in_tool = Kr210::wrist_centre(&Isometry3::identity()).coords;
     for n in 0..2_000 {
         let rotation = UnitQuaternion::from_scaled_axis(Vector3::new(
             rng.uniform(-1.0, 1.0),
@@ -259,9 +288,9 @@ fn shoulder_singular_poses_agree() {
         let wrist = Vector3::new(0.0, 0.0, rng.uniform(0.5, 2.5));
         let translation = wrist - rotation * in_tool;
         let pose = Isometry3::from_parts(Translation3::from(translation), rotation);
-        let current = random_joints(&geometry.limits, &mut rng);
+        let current = random_joints(&limits, &mut rng);
         let emitted = Kr210.inverse_nearest(&pose, &current);
-        let reference = geometry.solve_nearest(&pose, &current, &[1.0; 6], Kr210::forward_parts);
+        let reference = runtime.inverse_nearest(&pose, &current);
         match (&emitted, &reference) {
             (Ok(e), Ok(r)) => {
                 let difference = e
@@ -277,18 +306,28 @@ fn shoulder_singular_poses_agree() {
     }
 }
 
-/// The emitted solver evaluates no `sin_cos` to verify: the generated source of its check is the
-/// sine-and-cosine variant of the forward kinematics.
+/// The emitted solver verifies its branches with the sine-and-cosine forward kinematics (no
+/// trigonometric function: `forward_parts_sin_cos` reads the solver's pairs), and the arm with a
+/// prismatic joint, which has none, with `forward_parts`.
 #[test]
 fn verification_uses_the_sin_cos_forward_kinematics() {
     let source = Kr210::GENERATED_SOURCE;
-    assert!(source.contains("fn inverse_into("), "the solver is emitted");
-    assert!(source.contains("Kr210::forward_parts_sin_cos(sin_cos)"));
+    let solver = &source[source
+        .find("fn inverse_into<")
+        .expect("the solver is emitted")..];
+    let solver = &solver[..solver.find("\n    }\n").unwrap()];
+    assert!(
+        solver.contains("| Self::forward_parts_sin_cos("),
+        "{solver}"
+    );
     let start = source.find("pub fn forward_parts_sin_cos(").unwrap();
     let end = source[start..].find("\n    }\n").unwrap() + start;
-    assert!(
-        !source[start..end].contains(".sin"),
-        "{}",
-        &source[start..end]
-    );
+    let body = &source[start..end];
+    // The generated forward kinematics evaluates trigonometry only as `__private::sin_cos(..)`.
+    assert!(source.contains("::dh_runtime::__private::sin_cos(q[0])"));
+    assert!(!body.contains("__private::sin_cos"), "{body}");
+    assert!(body.contains("sin_cos[5]"), "{body}");
+    let stanford = StanfordArm::GENERATED_SOURCE;
+    let solver = &stanford[stanford.find("fn inverse_into<").unwrap()..];
+    assert!(solver.contains("| Self::forward_parts(q)"), "{solver}");
 }

@@ -12,7 +12,7 @@ use std::f64::consts::TAU;
 use dh_runtime::nalgebra::{Isometry3, Quaternion, Translation3, UnitQuaternion};
 use dh_runtime::rng::SplitMix64;
 use dh_runtime::{Description, InverseKinematics};
-use inverse_support::{load, random_joints, RuntimeArm};
+use inverse_support::{load, random_joints};
 use peers::OpwPeer;
 use robots::{AbbIrb2400, FanucM20ia, Kr210};
 use rs_opw_kinematics::constraints::{Constraints, BY_PREV};
@@ -58,7 +58,7 @@ fn compare<K: InverseKinematics<6>>(ours: &K, file: &str, peer: OpwPeer, seed: u
         std::array::from_fn(|i| end(&description.joints[i].limits.expect("limits")))
     };
     let constraints = Constraints::new(limits(|l| l.lower), limits(|l| l.upper), BY_PREV);
-    let reach = RuntimeArm::new(&description).arm.elbow_reach.1 + 1.0;
+    let reach = 4.0;
     let mut rng = SplitMix64::new(seed);
     let (mut reachable, mut total_solutions) = (0, 0);
     for i in 0..POSES {

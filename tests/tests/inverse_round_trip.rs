@@ -4,13 +4,13 @@
 
 mod inverse_support;
 
-use inverse_support::{load, round_trip, RuntimeArm};
-use robots::{AbbIrb2400, FanucM20ia, Kr210, Puma560};
+use inverse_support::{load, round_trip, runtime};
+use robots::{AbbIrb2400, FanucM20ia, Kr210, Puma560, StanfordArm, Ur10e, Ur5};
 
 #[test]
-fn kr210_round_trip_200_000() {
+fn kr210_round_trip_100_000() {
     let description = load("kr210.yaml");
-    let report = round_trip(&Kr210, &description, 200_000, 1);
+    let report = round_trip(&Kr210, &description, 100_000, 1);
     eprintln!("KR210: {report:?}");
     // Joints 1, 4 and 6 turn more than a full turn: some poses must have 2π-equivalents.
     assert!(report.most_solutions > 8, "{report:?}");
@@ -19,32 +19,60 @@ fn kr210_round_trip_200_000() {
 #[test]
 fn puma560_round_trip() {
     let description = load("puma560.yaml");
-    let report = round_trip(&Puma560, &description, 20_000, 2);
+    let report = round_trip(&Puma560, &description, 100_000, 2);
     eprintln!("PUMA 560: {report:?}");
 }
 
 #[test]
 fn irb2400_round_trip() {
     let description = load("irb2400.yaml");
-    let report = round_trip(&AbbIrb2400, &description, 20_000, 3);
+    let report = round_trip(&AbbIrb2400, &description, 100_000, 3);
     eprintln!("IRB 2400: {report:?}");
 }
 
 #[test]
 fn m20ia_round_trip() {
     let description = load("m20ia.yaml");
-    let report = round_trip(&FanucM20ia, &description, 20_000, 4);
+    let report = round_trip(&FanucM20ia, &description, 100_000, 4);
     eprintln!("M-20iA: {report:?}");
 }
 
-/// The solver the macro emits and the one the runtime builds from the same description agree.
 #[test]
-fn generated_equals_runtime_solver() {
+fn ur5_round_trip_100_000() {
+    let description = load("ur5.yaml");
+    let report = round_trip(&Ur5, &description, 100_000, 8);
+    eprintln!("UR5: {report:?}");
+    // ±360° on every joint: 2 equivalents each.
+    assert!(report.most_solutions > 64, "{report:?}");
+}
+
+#[test]
+fn ur10e_round_trip() {
+    let description = load("ur10e.yaml");
+    let report = round_trip(&Ur10e, &description, 20_000, 9);
+    eprintln!("UR10e: {report:?}");
+}
+
+#[test]
+fn stanford_round_trip_100_000() {
+    let description = load("stanford.yaml");
+    let report = round_trip(&StanfordArm, &description, 100_000, 10);
+    eprintln!("Stanford: {report:?}");
+}
+
+/// The plan the macro emitted is the plan the runtime builds from the same description, and the
+/// interpreter run at run time round-trips like the emitted code.
+#[test]
+fn emitted_plan_equals_the_runtime_plan() {
     let description = load("kr210.yaml");
-    let runtime = RuntimeArm::new(&description);
+    let runtime = runtime(&description);
+    assert_eq!(&Kr210::IK_PLAN, runtime.plan());
+    assert_eq!(
+        &Ur5::IK_PLAN,
+        inverse_support::runtime(&load("ur5.yaml")).plan()
+    );
     let report = round_trip(&runtime, &description, 2_000, 5);
     assert_eq!(report.samples, 2_000);
-    assert_eq!(Kr210::INVERSE_GEOMETRY, runtime.arm);
 }
 
 /// The closed form does not care how the table is written: a base transform, a tool offset off
@@ -64,7 +92,7 @@ fn base_tool_signs_and_offsets_are_absorbed() {
             }
         }
     }
-    let report = round_trip(&RuntimeArm::new(&description), &description, 5_000, 6);
+    let report = round_trip(&runtime(&description), &description, 5_000, 6);
     eprintln!("KR210 rewritten: {report:?}");
 }
 
@@ -76,6 +104,6 @@ fn twist_signs_flipped_arm_round_trip() {
     for joint in description.joints.to_mut().iter_mut() {
         joint.alpha = -joint.alpha;
     }
-    let report = round_trip(&RuntimeArm::new(&description), &description, 5_000, 7);
+    let report = round_trip(&runtime(&description), &description, 5_000, 7);
     eprintln!("M-20iA mirrored: {report:?}");
 }

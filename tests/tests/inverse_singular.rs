@@ -5,8 +5,19 @@ mod inverse_support;
 
 use dh_runtime::nalgebra::{Isometry3, Point3, Quaternion, Translation3, UnitQuaternion, Vector3};
 use dh_runtime::{ForwardKinematics, IkError, InverseKinematics};
-use inverse_support::{load, pose_error, within_limits, RuntimeArm};
+use inverse_support::{load, pose_error, runtime, within_limits};
 use robots::Kr210;
+
+/// The KR210's elbow step (joints 2 and 3).
+fn kr210_elbow() -> dh_runtime::__private::Elbow {
+    let dh_runtime::__private::Family::Spherical(plan) = Kr210::IK_PLAN.family else {
+        panic!("the KR210 has a spherical wrist");
+    };
+    let dh_runtime::__private::Position::Parallel { elbow, .. } = plan.position else {
+        panic!("the KR210 has parallel axes 2 and 3");
+    };
+    elbow
+}
 
 /// Every solution is finite, within the limits, and reproduces `pose` within `tolerance`.
 fn assert_reproduces(solutions: &[[f64; 6]], pose: &Isometry3<f64>, tolerance: f64) {
@@ -43,7 +54,7 @@ fn wrist_singularity_keeps_joint_4_and_lets_joint_6_take_the_rest() {
 #[test]
 fn wrist_centre_on_axis_1_keeps_joint_1() {
     let rotation = UnitQuaternion::from_euler_angles(0.3, -0.5, 1.2);
-    let in_tool = Vector3::from(Kr210::INVERSE_GEOMETRY.wrist_centre_in_tool);
+    let in_tool = Kr210::wrist_centre(&Isometry3::identity()).coords;
     let wrist = Vector3::new(0.0, 0.0, 2.3);
     let pose = Isometry3::from_parts(Translation3::from(wrist - rotation * in_tool), rotation);
     assert!((Kr210::wrist_centre(&pose).coords - wrist).norm() < 1e-15);
@@ -61,9 +72,9 @@ fn wrist_centre_on_axis_1_keeps_joint_1() {
 
 #[test]
 fn stretched_arm_has_one_elbow_branch() {
-    let arm = &Kr210::INVERSE_GEOMETRY;
+    let elbow = kr210_elbow();
     // Forearm and upper arm in line: cos(q3 − φ) = −1 in subproblem 3.
-    let phi = arm.elbow_sin_coefficient.atan2(arm.elbow_cos_coefficient);
+    let phi = elbow.sin_coefficient.atan2(elbow.cos_coefficient);
     let stretched = dh_runtime::ik::angles::wrap(phi + std::f64::consts::PI);
     let source = [0.2, 0.3, stretched, 0.3, 0.5, 0.1];
     let description = load("kr210.yaml");
@@ -99,7 +110,7 @@ fn out_of_reach_says_how_far() {
             // Wrist centre 0.303 m back along the tool's x axis (here the base x axis).
             let wrist = Kr210::wrist_centre(&pose);
             let from_shoulder = (wrist - Point3::new(0.35, 0.0, 0.75)).norm();
-            let reach = Kr210::INVERSE_GEOMETRY.elbow_reach.1;
+            let reach = kr210_elbow().reach.1;
             assert!(
                 (distance - (from_shoulder - reach)).abs() < 1e-9,
                 "{distance}"
@@ -227,7 +238,7 @@ fn narrowed_limits_report_outside_limits() {
         lower: 1.0,
         upper: 1.2,
     });
-    let runtime = RuntimeArm::new(&description);
+    let runtime = runtime(&description);
     match runtime.inverse(&pose) {
         Err(IkError::OutsideLimits {
             joint,

@@ -5,6 +5,7 @@
 use std::f64::consts::{FRAC_PI_2, PI};
 
 use dh_runtime::{Convention, Description, Elementary, IkMode, JointKind, LoadError};
+use dh_tests::robot_file;
 
 const ORIGIN: &str = "arm.yaml";
 
@@ -62,8 +63,7 @@ fn assert_located(rendered: &str, line: usize, column: usize, key: &str, fragmen
 
 #[test]
 fn kr210_loads_to_the_writeup_table() {
-    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/../robots/kr210.yaml");
-    let robot = Description::from_file(path).unwrap_or_else(|e| panic!("{e}"));
+    let robot = robot_file("kr210.yaml");
     assert_eq!(robot.name, "KUKA KR210");
     assert_eq!(robot.convention, Convention::Modified);
     assert_eq!(robot.ik, IkMode::Closed);
@@ -713,4 +713,28 @@ fn unreadable_file_is_an_error_naming_it_as_given() {
         rendered.contains(&format!("cannot read the robot description `{directory}`")),
         "{rendered}"
     );
+}
+
+#[test]
+fn values_beyond_any_arm_are_rejected() {
+    // 1e308 is finite, but two such links overflow forward kinematics to infinity.
+    let rendered = assert_single(
+        &with_second_row("- { alpha: 0, a: 1e308, d: 0, theta: q2 }"),
+        4,
+        20,
+        "joints[2].a",
+        &["expected a length in metres", "1e308 is beyond any arm"],
+    );
+    assert!(rendered.contains("at most 1e6"), "{rendered}");
+    assert_single(
+        &with_second_row("- { alpha: 0, a: 0, d: 0, theta: q2, limits: [-2e6, 1] }"),
+        4,
+        49,
+        "joints[2].limits",
+        &["expected an angle", "2e6 is beyond any arm"],
+    );
+    assert!(load(&with_second_row(
+        "- { alpha: 0, a: 999999, d: 0, theta: q2 }"
+    ))
+    .is_ok());
 }

@@ -6,11 +6,12 @@ use dh_runtime::nalgebra::{Isometry3, Quaternion, Translation3, UnitQuaternion};
 use dh_runtime::numeric_ik::{self, NumericIkOptions};
 use dh_runtime::pose::pose_error;
 use dh_runtime::rng::SplitMix64;
-use dh_runtime::{Chain, Description, FixedChain, IkError, InverseKinematics};
+use dh_runtime::{Chain, FixedChain, IkError, InverseKinematics};
+use dh_tests::parse;
+use robots::{Iiwa14, Kr210, Puma560, StanfordArm};
 
-fn robot(name: &str) -> Chain {
-    let path = format!("{}/../robots/{name}", env!("CARGO_MANIFEST_DIR"));
-    Chain::new(&Description::from_file(&path).unwrap_or_else(|e| panic!("{e}")))
+fn kr210() -> Chain {
+    Chain::new(&Kr210::DESCRIPTION)
 }
 
 /// An arm with a negated joint, a prismatic joint, odd twists and base and tool transforms.
@@ -29,9 +30,7 @@ tool: [ { tz: 0.1 }, { rx: 0.3 } ]
 ";
 
 fn irregular() -> Chain {
-    Chain::new(
-        &Description::from_yaml_str(IRREGULAR, "IRREGULAR").unwrap_or_else(|e| panic!("{e}")),
-    )
+    Chain::new(&parse(IRREGULAR, "IRREGULAR"))
 }
 
 /// Central differences of the tool pose: linear rows from the position, angular rows from the rotation
@@ -64,7 +63,7 @@ fn assert_jacobian_matches_finite_differences(chain: &Chain, samples: usize) {
             .joints
             .iter()
             .map(|j| {
-                let (lower, upper) = dh_runtime::check::sample_range(j);
+                let (lower, upper) = j.sample_range();
                 rng.uniform(lower, upper)
             })
             .collect();
@@ -87,16 +86,16 @@ fn assert_jacobian_matches_finite_differences(chain: &Chain, samples: usize) {
 
 #[test]
 fn jacobian_matches_finite_differences() {
-    assert_jacobian_matches_finite_differences(&robot("kr210.yaml"), 200);
-    assert_jacobian_matches_finite_differences(&robot("puma560.yaml"), 200);
-    assert_jacobian_matches_finite_differences(&robot("iiwa14.yaml"), 200);
-    assert_jacobian_matches_finite_differences(&robot("stanford.yaml"), 200);
+    assert_jacobian_matches_finite_differences(&kr210(), 200);
+    assert_jacobian_matches_finite_differences(&Chain::new(&Puma560::DESCRIPTION), 200);
+    assert_jacobian_matches_finite_differences(&Chain::new(&Iiwa14::DESCRIPTION), 200);
+    assert_jacobian_matches_finite_differences(&Chain::new(&StanfordArm::DESCRIPTION), 200);
     assert_jacobian_matches_finite_differences(&irregular(), 200);
 }
 
 #[test]
 fn fixed_chain_jacobian_equals_chain_jacobian() {
-    let chain = robot("kr210.yaml");
+    let chain = kr210();
     let fixed = FixedChain::<6>::new(chain.clone()).unwrap();
     let q = [0.3, -0.2, 0.5, 1.0, -0.7, 2.0];
     let dynamic = chain.jacobian(&q).unwrap();
@@ -175,7 +174,7 @@ fn same_side_of_singularities(chain: &Chain) -> impl Fn(&[f64; 6], &[f64; 6]) ->
 
 #[test]
 fn kr210_converges_from_seeds_within_a_tenth_of_a_radian() {
-    let chain = robot("kr210.yaml");
+    let chain = kr210();
     assert_converges_from_nearby_seeds::<6>(
         &chain,
         20_000,
@@ -186,12 +185,17 @@ fn kr210_converges_from_seeds_within_a_tenth_of_a_radian() {
 
 #[test]
 fn seven_joint_arm_converges() {
-    assert_converges_from_nearby_seeds::<7>(&robot("iiwa14.yaml"), 2000, 0.1, |_, _| true);
+    assert_converges_from_nearby_seeds::<7>(
+        &Chain::new(&Iiwa14::DESCRIPTION),
+        2000,
+        0.1,
+        |_, _| true,
+    );
 }
 
 #[test]
 fn arms_with_a_prismatic_joint_converge() {
-    let stanford = robot("stanford.yaml");
+    let stanford = Chain::new(&StanfordArm::DESCRIPTION);
     assert_converges_from_nearby_seeds::<6>(
         &stanford,
         2000,
@@ -212,7 +216,7 @@ fn five_joint_arm_reaches_its_own_poses() {
     // Fewer than six joints: the 6 × 6 damped system still gives the least-squares step, and poses
     // the arm can reach are reached exactly.
     let five = IRREGULAR.replace("  - { alpha: pi/2,  a: 0,    d: 0.1,  theta: q6 }\n", "");
-    let chain = Chain::new(&Description::from_yaml_str(&five, "five joints").unwrap());
+    let chain = Chain::new(&parse(&five, "five joints"));
     assert_eq!(chain.dof(), 5);
     // No determinant to compare sides of a singular surface by: treat every source near one
     // (smallest singular value below 0.05) as possibly across.
@@ -223,7 +227,7 @@ fn five_joint_arm_reaches_its_own_poses() {
 
 #[test]
 fn dynamic_and_fixed_solvers_agree() {
-    let chain = robot("kr210.yaml");
+    let chain = kr210();
     let fixed = FixedChain::<6>::new(chain.clone()).unwrap();
     let source = [0.5, 0.2, -0.4, 1.2, 0.8, -2.0];
     let seed = [0.45, 0.25, -0.35, 1.1, 0.85, -1.9];
@@ -237,7 +241,7 @@ fn dynamic_and_fixed_solvers_agree() {
 
 #[test]
 fn solutions_respect_limits_when_the_seed_lies_outside() {
-    let chain = robot("kr210.yaml");
+    let chain = kr210();
     let fixed = FixedChain::<6>::new(chain.clone()).unwrap();
     let upper_q2 = 85f64.to_radians();
     let source = [0.2, upper_q2 - 0.05, -0.5, 0.3, 0.6, 0.1];
@@ -250,7 +254,7 @@ fn solutions_respect_limits_when_the_seed_lies_outside() {
 
 #[test]
 fn inverse_finds_distinct_solutions_deterministically() {
-    let chain = robot("kr210.yaml");
+    let chain = kr210();
     let fixed = FixedChain::<6>::new(chain.clone()).unwrap();
     let source = [0.3, 0.1, -0.2, 0.4, 0.9, -0.5];
     let pose = chain.end_pose(&source).unwrap();
@@ -277,7 +281,7 @@ fn inverse_finds_distinct_solutions_deterministically() {
 
 #[test]
 fn bad_inputs_give_typed_errors_never_nan() {
-    let chain = robot("kr210.yaml");
+    let chain = kr210();
     let fixed = FixedChain::<6>::new(chain.clone()).unwrap();
     let good = chain.end_pose(&[0.0; 6]).unwrap();
 
@@ -327,7 +331,7 @@ fn bad_inputs_give_typed_errors_never_nan() {
 #[test]
 fn orientation_weight_trades_accuracy_when_tolerances_are_loose() {
     // With a coarse orientation tolerance the solver stops earlier but still meets both tolerances.
-    let chain = robot("kr210.yaml");
+    let chain = kr210();
     let options = NumericIkOptions {
         position_tolerance: 1e-4,
         orientation_tolerance: 1e-3,

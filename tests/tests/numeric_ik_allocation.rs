@@ -6,12 +6,12 @@ mod counting_allocator;
 
 use counting_allocator::allocations_during;
 use dh_runtime::numeric_ik::{self, NumericIkOptions};
-use dh_runtime::{check, Chain, Description, FixedChain, ForwardKinematics, InverseKinematics};
+use dh_runtime::{check, Chain, FixedChain, ForwardKinematics, InverseKinematics};
+use robots::Kr210;
 
 #[test]
 fn solvers_and_checks_do_not_allocate() {
-    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/../robots/kr210.yaml");
-    let chain = Chain::new(&Description::from_file(path).unwrap());
+    let chain = Chain::new(&Kr210::DESCRIPTION);
     let fixed = FixedChain::<6>::new(chain.clone()).unwrap();
     let source = [0.4, 0.2, -0.3, 1.0, 0.7, -0.5];
     let seed = [0.35, 0.25, -0.25, 1.05, 0.65, -0.45];

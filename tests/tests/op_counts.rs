@@ -1,5 +1,6 @@
-//! Operation counts of the generated tool pose: the KR210 needs exactly 6 `sin_cos` evaluations, at
-//! most 50 multiplications and 30 additions (a hand-optimised PUMA-class pose needs 48 and 23). The
+//! Operation counts of the generated tool pose, exactly as generated today: the KR210 needs 6
+//! `sin_cos` evaluations, 49 multiplications and 26 additions; the PUMA 560 6, 48 and 24 (a
+//! hand-optimised PUMA-class pose needs 48 and 23). A change in the simplification shows here. The
 //! constants are checked against the generated source itself, counted independently.
 
 use dh_runtime::OpCounts;
@@ -20,7 +21,7 @@ fn count(body: &str) -> OpCounts {
     OpCounts {
         // the emitted trigonometry (also `trig::sin_cos(x).0` where only the sine is used), and
         // std's calls in case any slip in
-        sin_cos: code.matches("::dh_runtime::trig::sin_cos(").count()
+        sin_cos: code.matches("::dh_runtime::__private::sin_cos(").count()
             + code.matches(".sin_cos()").count()
             + code.matches(".sin()").count()
             + code.matches(".cos()").count(),
@@ -31,24 +32,19 @@ fn count(body: &str) -> OpCounts {
 }
 
 #[test]
-fn kr210_pose_is_cheap() {
-    let counts = Kr210::OP_COUNTS;
-    println!("KR210 forward: {counts}");
-    assert_eq!(counts.sin_cos, 6);
-    assert!(counts.multiplications <= 50, "{counts}");
-    assert!(counts.additions <= 30, "{counts}");
-}
-
-#[test]
-fn puma560_matches_the_hand_optimised_count() {
-    let counts = Puma560::OP_COUNTS;
-    println!("PUMA 560 forward: {counts}");
-    assert_eq!(counts.sin_cos, 6);
-    // 23 additions of the hand-optimised pose, plus the `q2 + q3` of the sum angle's argument
-    assert!(
-        counts.multiplications <= 48 && counts.additions <= 24,
-        "{counts}"
-    );
+fn kr210_and_puma560_cost_exactly_what_they_cost_today() {
+    let counts = |sin_cos, multiplications, additions| OpCounts {
+        sin_cos,
+        multiplications,
+        additions,
+    };
+    // the PUMA's 24 additions: the hand-optimised pose's 23 and the `q2 + q3` of its sum angle
+    for (robot, generated, expected) in [
+        ("KR210", Kr210::OP_COUNTS, counts(6, 49, 26)),
+        ("PUMA 560", Puma560::OP_COUNTS, counts(6, 48, 24)),
+    ] {
+        assert_eq!(generated, expected, "{robot}");
+    }
 }
 
 #[test]

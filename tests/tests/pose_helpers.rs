@@ -10,7 +10,8 @@ use dh_runtime::pose::{
     validate,
 };
 use dh_runtime::rng::SplitMix64;
-use dh_runtime::{Chain, Description, IkError};
+use dh_runtime::{Chain, IkError};
+use robots::Kr210;
 
 /// The write-up's Figure 3 matrices (3 × 3 parts), with its typos fixed.
 fn r_yaw(psi: f64) -> Matrix3<f64> {
@@ -83,10 +84,7 @@ fn write_up_r_total_is_the_dh_gripper_orientation() {
     // The write-up takes the gripper's roll, pitch, yaw (URDF gripper frame) and forms
     // R_total = R_yaw·R_pitch·R_roll·R_Z(π)·R_Y(−π/2): the orientation of the DH gripper frame, i.e.
     // of frame 6 (T₆G is a pure translation).
-    let chain = Chain::new(
-        &Description::from_file(concat!(env!("CARGO_MANIFEST_DIR"), "/../robots/kr210.yaml"))
-            .unwrap(),
-    );
+    let chain = Chain::new(&Kr210::DESCRIPTION);
     let correction = r_yaw(PI) * r_pitch(-FRAC_PI_2);
     let mut rng = SplitMix64::new(3);
     for _ in 0..1000 {

@@ -1,12 +1,13 @@
 //! The checks themselves: they pass on correct kinematics and catch each kind of fault, so a green
 //! check on generated code means something.
 
-use dh_runtime::check::{self, random_joints, sample_range, ROUND_TRIP_TOLERANCE};
+use dh_runtime::check::{self, random_joints, ROUND_TRIP_TOLERANCE};
 use dh_runtime::nalgebra::{Isometry3, Translation3};
 use dh_runtime::rng::SplitMix64;
 use dh_runtime::{
-    Chain, Description, FixedChain, ForwardKinematics, IkError, InverseKinematics, Solutions,
+    Chain, Description, FixedChain, ForwardKinematics, IkError, InverseKinematics, Joint, Solutions,
 };
+use robots::{Kr210, StanfordArm};
 
 const PLANAR: &str = "
 name: planar three-link arm
@@ -48,7 +49,14 @@ impl ForwardKinematics<3> for Planar {
 }
 
 impl InverseKinematics<3> for Planar {
-    fn inverse(&self, pose: &Isometry3<f64>) -> Result<Solutions<3>, IkError> {
+    type Solutions = Solutions<3, 8>;
+    type Branches = Solutions<3, 8>;
+
+    fn inverse_branches(&self, pose: &Isometry3<f64>) -> Result<Self::Branches, IkError> {
+        self.inverse(pose)
+    }
+
+    fn inverse(&self, pose: &Isometry3<f64>) -> Result<Self::Solutions, IkError> {
         use std::f64::consts::{PI, TAU};
         let wrap = |angle: f64| (angle + PI).rem_euclid(TAU) - PI;
         let (a1, a2, a3) = (1.0, 0.8, 0.3);
@@ -106,7 +114,7 @@ fn away_from_elbow_singularity(q: &[f64; 3]) -> bool {
     q[1].sin().abs() > 0.05
 }
 
-fn round_trip(fault: Fault) -> check::InverseReport<3> {
+fn round_trip(fault: Fault) -> check::InverseReport {
     let chain = planar();
     let solver = Planar {
         chain: FixedChain::new(chain.clone()).unwrap(),
@@ -164,10 +172,7 @@ fn a_wrong_nearest_choice_is_counted() {
 
 #[test]
 fn the_numeric_chain_passes_its_own_nearest_round_trip() {
-    let chain = Chain::new(
-        &Description::from_file(concat!(env!("CARGO_MANIFEST_DIR"), "/../robots/kr210.yaml"))
-            .unwrap(),
-    );
+    let chain = Chain::new(&Kr210::DESCRIPTION);
     let fixed = FixedChain::<6>::new(chain.clone()).unwrap();
     let away_from_wrist_singularity = |q: &[f64; 6]| q[4].sin().abs() > 1e-3;
     let report = check::inverse(&fixed, &chain, 50, 8, away_from_wrist_singularity).unwrap();
@@ -196,10 +201,7 @@ impl ForwardKinematics<6> for Shifted<'_> {
 
 #[test]
 fn forward_check_reports_the_worst_error_and_where() {
-    let chain = Chain::new(
-        &Description::from_file(concat!(env!("CARGO_MANIFEST_DIR"), "/../robots/kr210.yaml"))
-            .unwrap(),
-    );
+    let chain = Chain::new(&Kr210::DESCRIPTION);
     let fixed = FixedChain::<6>::new(chain.clone()).unwrap();
     let exact = check::forward(&fixed, &chain, 1000, 1).unwrap();
     // Identical arithmetic; only the quaternion product inside `pose_error` rounds.
@@ -235,26 +237,20 @@ fn planar_fk() -> impl ForwardKinematics<5> {
 
 #[test]
 fn random_joints_are_within_limits_and_reproducible() {
-    let chain = Chain::new(
-        &Description::from_file(concat!(
-            env!("CARGO_MANIFEST_DIR"),
-            "/../robots/stanford.yaml"
-        ))
-        .unwrap(),
-    );
+    let chain = Chain::new(&StanfordArm::DESCRIPTION);
     let (mut a, mut b) = (SplitMix64::new(11), SplitMix64::new(11));
     for _ in 0..1000 {
         let q: [f64; 6] = random_joints(&chain, &mut a).unwrap();
         assert_eq!(q, random_joints::<6>(&chain, &mut b).unwrap());
         for (value, joint) in q.iter().zip(chain.description().joints.iter()) {
-            let (lower, upper) = sample_range(joint);
+            let (lower, upper) = joint.sample_range();
             assert!(*value >= lower && *value < upper);
         }
     }
     assert!(random_joints::<7>(&chain, &mut a).is_err());
     let unlimited = planar_without_limits();
-    let range = sample_range(&unlimited.description().joints[0]);
-    assert_eq!(range, check::UNLIMITED_REVOLUTE_RANGE);
+    let range = unlimited.description().joints[0].sample_range();
+    assert_eq!(range, Joint::UNLIMITED_REVOLUTE_RANGE);
 }
 
 fn planar_without_limits() -> Chain {

@@ -1,12 +1,14 @@
 //! The description as a `const` expression of `::dh_runtime` types (every `Cow` borrowed).
 
 use dh_runtime::{Convention, Description, Elementary, IkMode, Joint, JointKind, Limits};
-use proc_macro2::{Literal, TokenStream};
+use proc_macro2::TokenStream;
 use quote::quote;
+
+use crate::literal::{borrowed_str, float};
 
 /// `::dh_runtime::Description { ... }`, usable in a `const`.
 pub fn tokens(description: &Description) -> TokenStream {
-    let name = description.name.as_ref();
+    let name = borrowed_str(&description.name);
     let convention = match description.convention {
         Convention::Modified => quote! { Modified },
         Convention::Standard => quote! { Standard },
@@ -21,40 +23,30 @@ pub fn tokens(description: &Description) -> TokenStream {
     let tool = description.tool.iter().map(elementary);
     quote! {
         ::dh_runtime::Description {
-            name: ::std::borrow::Cow::Borrowed(#name),
+            name: #name,
             convention: ::dh_runtime::Convention::#convention,
             ik: ::dh_runtime::IkMode::#ik,
-            joints: ::std::borrow::Cow::Borrowed(&[#(#joints),*]),
-            base: ::std::borrow::Cow::Borrowed(&[#(#base),*]),
-            tool: ::std::borrow::Cow::Borrowed(&[#(#tool),*]),
+            joints: ::dh_runtime::__private::Cow::Borrowed(&[#(#joints),*]),
+            base: ::dh_runtime::__private::Cow::Borrowed(&[#(#base),*]),
+            tool: ::dh_runtime::__private::Cow::Borrowed(&[#(#tool),*]),
         }
-    }
-}
-
-/// An f64 literal that reads back to the same bits (`-` as a separate token).
-pub fn number(value: f64) -> TokenStream {
-    let literal = Literal::f64_unsuffixed(value.abs());
-    if value.is_sign_negative() {
-        quote! { -#literal }
-    } else {
-        quote! { #literal }
     }
 }
 
 /// `::dh_runtime::Limits { lower, upper }`.
 pub fn limits(limits: &Limits) -> TokenStream {
-    let (lower, upper) = (number(limits.lower), number(limits.upper));
+    let (lower, upper) = (float(limits.lower), float(limits.upper));
     quote! { ::dh_runtime::Limits { lower: #lower, upper: #upper } }
 }
 
 fn joint(joint: &Joint) -> TokenStream {
-    let name = joint.name.as_ref();
+    let name = borrowed_str(&joint.name);
     let kind = match joint.kind {
         JointKind::Revolute => quote! { Revolute },
         JointKind::Prismatic => quote! { Prismatic },
     };
     let [alpha, a, d, theta, sign] =
-        [joint.alpha, joint.a, joint.d, joint.theta, joint.sign].map(number);
+        [joint.alpha, joint.a, joint.d, joint.theta, joint.sign].map(float);
     let limits = match &joint.limits {
         Some(l) => {
             let l = limits(l);
@@ -64,14 +56,14 @@ fn joint(joint: &Joint) -> TokenStream {
     };
     let velocity = match joint.velocity {
         Some(v) => {
-            let v = number(v);
+            let v = float(v);
             quote! { ::core::option::Option::Some(#v) }
         }
         None => quote! { ::core::option::Option::None },
     };
     quote! {
         ::dh_runtime::Joint {
-            name: ::std::borrow::Cow::Borrowed(#name),
+            name: #name,
             kind: ::dh_runtime::JointKind::#kind,
             alpha: #alpha,
             a: #a,
@@ -93,6 +85,6 @@ fn elementary(e: &Elementary) -> TokenStream {
         Elementary::Ry(v) => (quote! { Ry }, v),
         Elementary::Rz(v) => (quote! { Rz }, v),
     };
-    let value = number(value);
+    let value = float(value);
     quote! { ::dh_runtime::Elementary::#variant(#value) }
 }

@@ -41,10 +41,10 @@ pub fn overview(robot: &str, file: &str, counts: &Counts) -> String {
 pub fn link_transforms(shown: &[Named]) -> String {
     format!(
         "The transform of every DH row at joint values `q`: element `i` maps frame `i + 1` into \
-         frame `i`.\n\nThe simplified link matrices. After them come the file's fixed transforms: \
-         `T_base_0` (the base), `T_N_G` (the tool up to its last translation: the DH gripper row) and \
-         `T_G_tool` (the rotations after it: the re-orientation from the DH gripper frame to the tool \
-         frame), where the file has them:\n\n{}",
+         frame `i`.\n\nThe simplified link matrices, then the fixed transforms of the robot's file \
+         where it has them: `T_base_0` (its `base:` list), and its `tool:` list split at the last \
+         translation: `T_N_G` (up to that translation: from the last joint frame to the gripper point \
+         G) and `T_G_tool` (the rotations after it, which orient the tool frame at G):\n\n{}",
         block(&links(shown))
     )
 }

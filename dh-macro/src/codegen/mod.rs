@@ -8,7 +8,7 @@ mod straight_line;
 pub use straight_line::Body;
 
 use dh_runtime::Description;
-use proc_macro2::{Literal, TokenStream};
+use proc_macro2::{Delimiter, Literal, TokenStream, TokenTree};
 use quote::quote;
 
 use crate::symbolic::model::Model;
@@ -32,23 +32,64 @@ const ALLOWED_LINTS: &str =
 
 /// `items` with `#[allow(...)]` of [`ALLOWED_LINTS`] on every item (ours and the inverse
 /// kinematics'), so a user's `clippy -D warnings` is about their code only.
-pub fn allow_generated_lints(items: TokenStream) -> Result<TokenStream, String> {
-    let mut file: syn::File = syn::parse2(items).map_err(|e| {
-        format!("dh-macro generated code that does not parse ({e}); please report this")
-    })?;
+///
+/// The attribute goes in front of each top-level item, found in the tokens without parsing them
+/// (parsing all generated code with syn took a third of the expansion): an item runs to a `;` at
+/// its top level, and `impl`, `fn`, `mod` and the like end at their `{ … }` body; a `const`,
+/// `static` or `type` item (which may hold a `{ … }` struct literal) ends only at its `;`
+/// ([`ItemEnd`]).
+pub fn allow_generated_lints(items: TokenStream) -> TokenStream {
     let lints: TokenStream = ALLOWED_LINTS.parse().expect("lint list is valid tokens");
-    let allow: syn::Attribute = syn::parse_quote!(#[allow(#lints)]);
-    for item in &mut file.items {
-        match item {
-            syn::Item::Impl(i) => i.attrs.push(allow.clone()),
-            syn::Item::Const(i) => i.attrs.push(allow.clone()),
-            syn::Item::Fn(i) => i.attrs.push(allow.clone()),
-            syn::Item::Static(i) => i.attrs.push(allow.clone()),
-            syn::Item::Mod(i) => i.attrs.push(allow.clone()),
-            _ => {}
+    let allow = quote! { #[allow(#lints)] };
+    let mut out = TokenStream::new();
+    let mut tokens = items.into_iter().peekable();
+    while tokens.peek().is_some() {
+        out.extend(allow.clone());
+        let mut end = ItemEnd::Unknown;
+        for token in tokens.by_ref() {
+            let ends = match &token {
+                TokenTree::Punct(p) => p.as_char() == ';',
+                TokenTree::Group(g) => g.delimiter() == Delimiter::Brace && end == ItemEnd::Body,
+                TokenTree::Ident(ident) => {
+                    end = end.after(&ident.to_string());
+                    false
+                }
+                TokenTree::Literal(_) => false,
+            };
+            out.extend([token]);
+            if ends {
+                break;
+            }
         }
     }
-    Ok(quote! { #file })
+    out
+}
+
+/// Where the item being read ends, as far as its leading keywords tell.
+#[derive(Clone, Copy, PartialEq, Eq)]
+enum ItemEnd {
+    /// Only attributes and qualifiers (`pub`, `unsafe`) so far.
+    Unknown,
+    /// `const`: a constant, or a `const fn`.
+    AfterConst,
+    /// A `const`, `static` or `type`: at its `;`, after any `{ … }` in its value.
+    Semicolon,
+    /// Anything else: at its `{ … }` body, or at a `;` where it has none.
+    Body,
+}
+
+impl ItemEnd {
+    fn after(self, word: &str) -> ItemEnd {
+        match (self, word) {
+            (ItemEnd::Unknown, "pub" | "crate" | "unsafe" | "async" | "extern") => self,
+            (ItemEnd::Unknown, "const") => ItemEnd::AfterConst,
+            (ItemEnd::Unknown, "static" | "type") => ItemEnd::Semicolon,
+            (ItemEnd::Unknown, _) => ItemEnd::Body,
+            (ItemEnd::AfterConst, "fn" | "unsafe" | "async" | "extern") => ItemEnd::Body,
+            (ItemEnd::AfterConst, _) => ItemEnd::Semicolon,
+            (decided, _) => decided,
+        }
+    }
 }
 
 /// The emitted bodies of the three generated functions.
@@ -76,12 +117,62 @@ impl Bodies {
     }
 }
 
+/// The complete bodies of the generated forward-kinematics functions, as emitted (the straight-line
+/// statements and the assembly of their entries into `Matrix3`/`Vector3`/`Isometry3`): what the
+/// self-check interprets and what [`forward`] emits.
+pub struct Functions {
+    /// `forward_parts(q)`.
+    pub forward_parts: TokenStream,
+    /// `forward_parts_sin_cos(sin_cos)`, for an arm of revolute joints.
+    pub forward_parts_sin_cos: Option<TokenStream>,
+    /// `frames(q)`.
+    pub frames: TokenStream,
+    /// `link_transforms(q)`.
+    pub link_transforms: TokenStream,
+}
+
+impl Functions {
+    /// Assembles the bodies of `bodies`.
+    pub fn new(bodies: &Bodies) -> Self {
+        let parts = |entries: &[[TokenStream; 12]]| {
+            let [r00, r01, r02, px, r10, r11, r12, py, r20, r21, r22, pz] = &entries[0];
+            quote! {
+                (
+                    ::dh_runtime::nalgebra::Matrix3::new(#r00, #r01, #r02, #r10, #r11, #r12, #r20, #r21, #r22),
+                    ::dh_runtime::nalgebra::Vector3::new(#px, #py, #pz),
+                )
+            }
+        };
+        let isometries = |entries: &[[TokenStream; 12]]| {
+            let items = entries.iter().map(|e| {
+                let [r00, r01, r02, px, r10, r11, r12, py, r20, r21, r22, pz] = e;
+                quote! {
+                    Self::isometry(
+                        ::dh_runtime::nalgebra::Matrix3::new(#r00, #r01, #r02, #r10, #r11, #r12, #r20, #r21, #r22),
+                        ::dh_runtime::nalgebra::Vector3::new(#px, #py, #pz),
+                    )
+                }
+            });
+            quote! { [#(#items),*] }
+        };
+        Functions {
+            forward_parts: pose_body(&bodies.forward, parts),
+            forward_parts_sin_cos: bodies
+                .forward_sin_cos
+                .as_ref()
+                .map(|body| pose_body(body, parts)),
+            frames: pose_body(&bodies.frames, isometries),
+            link_transforms: pose_body(&bodies.links, isometries),
+        }
+    }
+}
+
 /// The forward-kinematics items of `ident`.
 pub fn forward(
     description: &Description,
     model: &Model,
     plan: &Plan,
-    bodies: &Bodies,
+    functions: &Functions,
     ident: &syn::Ident,
     file: &str,
 ) -> Forward {
@@ -100,18 +191,8 @@ pub fn forward(
     let [sin_cos, multiplications, additions] =
         [counts.sin_cos, counts.multiplications, counts.additions].map(Literal::usize_unsuffixed);
 
-    let parts = |entries: &[[TokenStream; 12]]| {
-        let [r00, r01, r02, px, r10, r11, r12, py, r20, r21, r22, pz] = &entries[0];
-        quote! {
-            (
-                ::dh_runtime::nalgebra::Matrix3::new(#r00, #r01, #r02, #r10, #r11, #r12, #r20, #r21, #r22),
-                ::dh_runtime::nalgebra::Vector3::new(#px, #py, #pz),
-            )
-        }
-    };
-    let forward_body = pose_body(&bodies.forward, parts);
-    let forward_sin_cos = bodies.forward_sin_cos.as_ref().map(|body| {
-        let body = pose_body(body, parts);
+    let forward_body = &functions.forward_parts;
+    let forward_sin_cos = functions.forward_parts_sin_cos.as_ref().map(|body| {
         quote! {
             /// The tool pose as `forward_parts` computes it, but from each joint's
             /// `(sin qᵢ, cos qᵢ)` instead of `q`: sum angles by angle addition, so no
@@ -125,20 +206,8 @@ pub fn forward(
             }
         }
     });
-    let isometries = |entries: &[[TokenStream; 12]]| {
-        let items = entries.iter().map(|e| {
-            let [r00, r01, r02, px, r10, r11, r12, py, r20, r21, r22, pz] = e;
-            quote! {
-                Self::isometry(
-                    ::dh_runtime::nalgebra::Matrix3::new(#r00, #r01, #r02, #r10, #r11, #r12, #r20, #r21, #r22),
-                    ::dh_runtime::nalgebra::Vector3::new(#px, #py, #pz),
-                )
-            }
-        });
-        quote! { [#(#items),*] }
-    };
-    let frames_body = pose_body(&bodies.frames, isometries);
-    let links_body = pose_body(&bodies.links, isometries);
+    let frames_body = &functions.frames;
+    let links_body = &functions.link_transforms;
 
     let overview = docs::overview(&description.name, file, &counts);
     let links_doc = docs::link_transforms(&model.shown);
@@ -225,14 +294,16 @@ pub fn forward(
         "The simplified symbolic matrices, as plain text: each link, the frames and the full chain.\n\n```text\n{text}```"
     );
     let latex_doc = "The same matrices as LaTeX (an `aligned` environment of `bmatrix`es).";
+    // The long texts are the value of a call (of `identity`), not a bare literal: rustdoc prints a
+    // literal constant's whole value in the user's documentation, a call's not.
     let reference = quote! {
         impl #ident {
             #[doc = #description_doc]
             pub const DESCRIPTION: ::dh_runtime::Description = #description_tokens;
             #[doc = #text_doc]
-            pub const SYMBOLIC_TEXT: &'static str = #text;
+            pub const SYMBOLIC_TEXT: &'static str = ::core::convert::identity(#text);
             #[doc = #latex_doc]
-            pub const SYMBOLIC_LATEX: &'static str = #latex;
+            pub const SYMBOLIC_LATEX: &'static str = ::core::convert::identity(#latex);
         }
     };
     Forward { code, reference }
@@ -274,11 +345,11 @@ pub fn source_const(ident: &syn::Ident, source: &str) -> TokenStream {
     let literal = Literal::string(source);
     let doc =
         "The generated code (forward and inverse kinematics) as readable Rust, doc comments left \
-               out; `dh show <robot> --rust` prints it.";
+         out; `dh show <robot> --format rust` prints it.";
     quote! {
         impl #ident {
             #[doc = #doc]
-            pub const GENERATED_SOURCE: &'static str = #literal;
+            pub const GENERATED_SOURCE: &'static str = ::core::convert::identity(#literal);
         }
     }
 }
@@ -291,9 +362,9 @@ mod tests {
     fn generate(description: &Description) -> (Forward, String) {
         let model = Model::new(description);
         let plan = Plan::new(&model);
-        let bodies = Bodies::new(&plan);
+        let functions = Functions::new(&Bodies::new(&plan));
         let ident: syn::Ident = syn::parse_quote!(Robot);
-        let forward = forward(description, &model, &plan, &bodies, &ident, "robot.yaml");
+        let forward = forward(description, &model, &plan, &functions, &ident, "robot.yaml");
         let source = readable_source(&forward.code).unwrap();
         (forward, source)
     }
@@ -309,17 +380,49 @@ mod tests {
         let text = quote! { #reference }.to_string();
         assert!(text.contains("pub const DESCRIPTION : :: dh_runtime :: Description"));
         assert!(text.contains("SYMBOLIC_LATEX"));
+        // the texts stay out of the user's rustdoc: a call, not a literal
+        assert!(text.contains(
+            "pub const SYMBOLIC_TEXT : & 'static str = :: core :: convert :: identity (\"T_0_1 ="
+        ));
+        let source = source_const(&syn::parse_quote!(Robot), "fn f() {}").to_string();
+        assert!(
+            source.contains(":: core :: convert :: identity (\"fn f() {}\")"),
+            "{source}"
+        );
     }
 
     #[test]
     fn every_generated_item_allows_the_literal_lints() {
         let (forward, _) = generate(&test_robots::mixed());
-        let file: syn::File = syn::parse2(allow_generated_lints(forward.code).unwrap()).unwrap();
+        let file: syn::File = syn::parse2(allow_generated_lints(forward.code)).unwrap();
         for item in &file.items {
             let syn::Item::Impl(block) = item else {
                 panic!("only impl blocks are generated here");
             };
             assert!(block.attrs.iter().any(|a| a.path().is_ident("allow")));
+        }
+    }
+
+    /// Every kind of item the derive emits gets the attribute once, however its body is written.
+    #[test]
+    fn the_attribute_goes_before_each_item() {
+        let items = quote! {
+            const _: &str = ::core::include_str!("robot.yaml");
+            #[doc = "A constant with a struct literal."]
+            pub const D: ::dh_runtime::Limits = ::dh_runtime::Limits { lower: -1.0, upper: 1.0 };
+            impl Robot { pub const fn f() -> u8 { 1 } }
+            #[inline]
+            pub fn g() -> [u8; 2] { [1, 2] }
+            pub(crate) static S: [f64; 1] = [0.5];
+            type T = u8;
+            mod m { fn h() {} }
+            pub const fn k() -> u8 { 2 }
+        };
+        let file: syn::File = syn::parse2(allow_generated_lints(items)).unwrap();
+        assert_eq!(file.items.len(), 8);
+        for item in &file.items {
+            let text = quote! { #item }.to_string();
+            assert_eq!(text.matches("allow").count(), 1, "{text}");
         }
     }
 }

@@ -6,6 +6,7 @@ use std::collections::{HashMap, HashSet};
 use proc_macro2::{Ident, Literal, TokenStream};
 use quote::{format_ident, quote};
 
+use crate::literal::float;
 use crate::symbolic::angle::Angle;
 use crate::symbolic::graph::{Graph, Node, NodeId};
 use crate::symbolic::plan::Program;
@@ -38,7 +39,7 @@ struct Emitter<'a> {
 /// Where the sines and cosines of the angles come from.
 #[derive(Clone, Copy, PartialEq, Eq)]
 enum Trig {
-    /// One `dh_runtime::trig::sin_cos` per angle of `q: &[f64; N]`.
+    /// One `dh_runtime::__private::sin_cos` (the runtime's `trig::sin_cos`) per angle of `q: &[f64; N]`.
     FromJoints,
     /// Angle-addition products of the joints' given `sin_cos: &[(f64, f64); N]` (no trigonometry).
     Given,
@@ -142,7 +143,7 @@ impl Emitter<'_> {
                 // one shared range reduction for both (std's `sin_cos` is two libm calls); when only
                 // one is used, inlining drops the other kernel
                 let argument = angle_expression(angle);
-                let sin_cos = quote! { ::dh_runtime::trig::sin_cos(#argument) };
+                let sin_cos = quote! { ::dh_runtime::__private::sin_cos(#argument) };
                 out.extend(match (sin, cos) {
                     (true, true) => quote! { let (#s, #c) = #sin_cos; },
                     (true, false) => quote! { let #s = #sin_cos.0; },
@@ -272,13 +273,14 @@ impl GivenTrig {
     }
 }
 
+/// A constant and how tightly it binds (a negative one is a unary minus).
 fn constant(value: f64) -> (TokenStream, Precedence) {
-    let literal = Literal::f64_unsuffixed(value.abs());
-    if value < 0.0 {
-        (quote! { -#literal }, Precedence::Unary)
+    let precedence = if value.is_sign_negative() {
+        Precedence::Unary
     } else {
-        (quote! { #literal }, Precedence::Primary)
-    }
+        Precedence::Primary
+    };
+    (float(value), precedence)
 }
 
 /// `q[1] + q[2]`, `q[0] - 0.3`, `2.0 * q[3]`: the argument of a `sin_cos`.
@@ -290,7 +292,7 @@ fn angle_expression(angle: &Angle) -> TokenStream {
         let term = if magnitude == 1 {
             quote! { q[#joint] }
         } else {
-            let k = Literal::f64_unsuffixed(f64::from(magnitude));
+            let k = float(f64::from(magnitude));
             quote! { #k * q[#joint] }
         };
         out.extend(match (n, coefficient < 0) {
@@ -301,7 +303,7 @@ fn angle_expression(angle: &Angle) -> TokenStream {
         });
     }
     if angle.offset != 0.0 {
-        let offset = Literal::f64_unsuffixed(angle.offset.abs());
+        let offset = float(angle.offset.abs());
         out.extend(if angle.offset < 0.0 {
             quote! { - #offset }
         } else {
@@ -384,16 +386,54 @@ mod tests {
         }
     }
 
+    /// Every function or method call in `tokens`, as the name called (`sin_cos` of
+    /// `::dh_runtime::__private::sin_cos(x)`, `sin` of `x.sin()`): an identifier other than a
+    /// keyword (`let (s, c) = …`) followed by a parenthesised group, at any depth.
+    fn calls(tokens: TokenStream) -> Vec<String> {
+        use proc_macro2::{Delimiter, TokenTree};
+        const KEYWORDS: [&str; 8] = ["let", "mut", "if", "match", "while", "in", "return", "as"];
+        let mut found = Vec::new();
+        let mut previous: Option<TokenTree> = None;
+        for token in tokens {
+            if let TokenTree::Group(group) = &token {
+                if let (Some(TokenTree::Ident(name)), Delimiter::Parenthesis) =
+                    (&previous, group.delimiter())
+                {
+                    if !KEYWORDS.contains(&name.to_string().as_str()) {
+                        found.push(name.to_string());
+                    }
+                }
+                found.extend(calls(group.stream()));
+            }
+            previous = Some(token);
+        }
+        found
+    }
+
+    #[test]
+    fn call_finder_sees_every_kind_of_trigonometry() {
+        let emitted = body(&Plan::new(&Model::new(&test_robots::kr210())).forward);
+        let found = calls(emitted.statements);
+        assert_eq!(found.len(), 6, "{found:?}");
+        assert!(found.iter().all(|name| name == "sin_cos"), "{found:?}");
+        let std_calls = quote! { let s = (q[0] + 0.5).sin(); let (s, c) = x.sin_cos(); };
+        assert_eq!(calls(std_calls), ["sin", "sin_cos"]);
+    }
+
+    /// The sin/cos variant calls nothing at all (no trigonometric function, runtime's or std's):
+    /// every sine and cosine is read from `sin_cos[i]` or built by angle addition.
     #[test]
     fn sin_cos_body_evaluates_no_trigonometry() {
-        let plan = Plan::new(&Model::new(&test_robots::kr210()));
-        let emitted = body_from_sin_cos(&plan.forward).unwrap();
-        let text = emitted.statements.to_string();
-        assert!(
-            !text.contains("sin_cos ()") && !text.contains(". sin"),
-            "{text}"
-        );
-        assert!(text.contains("sin_cos [2]"), "{text}");
+        for description in [test_robots::kr210(), test_robots::snake(7)] {
+            let plan = Plan::new(&Model::new(&description));
+            let emitted = body_from_sin_cos(&plan.forward).unwrap();
+            let mut code = emitted.statements.clone();
+            code.extend(emitted.entries.iter().flatten().cloned());
+            assert_eq!(calls(code), Vec::<String>::new(), "{}", description.name);
+            let text = emitted.statements.to_string();
+            // the KR210's q2 + q3 comes from q2's and q3's pairs by angle addition
+            assert!(text.contains("sin_cos [2]"), "{text}");
+        }
     }
 
     /// The printed code computes bit for bit what the graph computes: parentheses and operand order

@@ -1,124 +1,115 @@
-//! Emission of the closed-form solver: the straight-line solver specialised to the arm
-//! ([`solver`](super::solver)), the `InverseKinematics<6>` impl and the inherent `wrist_centre`
-//! and `inverse_nearest_weighted`, and the arm's geometry as a `const` of literals (the input of
-//! the runtime reference solver, for tests and tools).
+//! Emission of the closed-form inverse kinematics: the arm's plan as a `const` (every step's
+//! constants folded), the `InverseKinematics<6>` impl that runs it with the generated forward
+//! kinematics as its verification, and the inherent `wrist_centre` and `inverse_nearest_weighted`.
+//!
+//! The plan's interpreter, `Plan::solve_into`, is `#[inline(always)]` and its steps are written so
+//! that constant coefficients fold (`subproblems::scale`): called on the `const` plan, the compiler
+//! specialises it into straight-line code for this arm — zero terms and multiplications by ±1
+//! dropped, the family's and the steps' compile-time branches (half-turn pairs, orthogonal wrists,
+//! reversed chains, which joints have several 2π-equivalents) resolved. One algorithm, run by the
+//! generated code and by the macro's own self-check alike.
 
-use dh_runtime::ik::SphericalWristArm;
+use dh_runtime::ik::plan::{Family, Plan};
 use proc_macro2::TokenStream;
 use quote::quote;
 
-use super::literal::{array, borrowed_str, float, limits, vector};
-use super::solver;
+use super::plan_literal;
+use crate::literal::typed_float;
 
-/// The geometry as a `::dh_runtime::ik::SphericalWristArm { .. }` expression.
-fn geometry(arm: &SphericalWristArm) -> TokenStream {
-    let names = array(arm.names.iter().map(|n| borrowed_str(n)));
-    let limit_list = array(arm.limits.iter().map(limits));
-    let axes = array(arm.axes.iter().map(vector));
-    let points = array(arm.points.iter().map(vector));
-    let v = vector;
-    let f = |x: f64| float(x);
-    let wrist_centre_zero = v(&arm.wrist_centre_zero);
-    let wrist_centre_in_tool = v(&arm.wrist_centre_in_tool);
-    let shoulder_cross = v(&arm.shoulder_cross);
-    let shoulder_dot = f(arm.shoulder_dot);
-    let shoulder_height = f(arm.shoulder_height);
-    let shoulder_half_turn = arm.shoulder_half_turn;
-    let elbow_phase = f(arm.elbow_phase);
-    let elbow_forearm = v(&arm.elbow_forearm);
-    let elbow_forearm_turned = v(&arm.elbow_forearm_turned);
-    let elbow_upper_arm = v(&arm.elbow_upper_arm);
-    let elbow_cos_coefficient = f(arm.elbow_cos_coefficient);
-    let elbow_sin_coefficient = f(arm.elbow_sin_coefficient);
-    let elbow_half_square_sum = f(arm.elbow_half_square_sum);
-    let elbow_r2 = f(arm.elbow_r2);
-    let (near, far) = (f(arm.elbow_reach.0), f(arm.elbow_reach.1));
-    let parallel_sign = f(arm.parallel_sign);
-    let wrist_dot_45 = f(arm.wrist_dot_45);
-    let wrist_dot_56 = f(arm.wrist_dot_56);
-    let wrist_cross_45 = v(&arm.wrist_cross_45);
-    let wrist_cross_56 = v(&arm.wrist_cross_56);
-    let wrist_axis6_perpendicular = v(&arm.wrist_axis6_perpendicular);
-    let wrist_reference = v(&arm.wrist_reference);
-    let wrist_reference_turned = v(&arm.wrist_reference_turned);
-    let tool_axis6 = v(&arm.tool_axis6);
-    let tool_reference = v(&arm.tool_reference);
-    let half_turn_flip = arm.half_turn_flip;
-    quote! {
-        ::dh_runtime::ik::SphericalWristArm {
-            names: #names,
-            limits: #limit_list,
-            axes: #axes,
-            points: #points,
-            wrist_centre_zero: #wrist_centre_zero,
-            wrist_centre_in_tool: #wrist_centre_in_tool,
-            shoulder_cross: #shoulder_cross,
-            shoulder_dot: #shoulder_dot,
-            shoulder_height: #shoulder_height,
-            shoulder_half_turn: #shoulder_half_turn,
-            elbow_forearm: #elbow_forearm,
-            elbow_forearm_turned: #elbow_forearm_turned,
-            elbow_upper_arm: #elbow_upper_arm,
-            elbow_cos_coefficient: #elbow_cos_coefficient,
-            elbow_sin_coefficient: #elbow_sin_coefficient,
-            elbow_phase: #elbow_phase,
-            elbow_half_square_sum: #elbow_half_square_sum,
-            elbow_r2: #elbow_r2,
-            elbow_reach: (#near, #far),
-            parallel_sign: #parallel_sign,
-            wrist_dot_45: #wrist_dot_45,
-            wrist_dot_56: #wrist_dot_56,
-            wrist_cross_45: #wrist_cross_45,
-            wrist_cross_56: #wrist_cross_56,
-            wrist_axis6_perpendicular: #wrist_axis6_perpendicular,
-            wrist_reference: #wrist_reference,
-            wrist_reference_turned: #wrist_reference_turned,
-            tool_axis6: #tool_axis6,
-            tool_reference: #tool_reference,
-            half_turn_flip: #half_turn_flip,
-        }
-    }
-}
-
-/// The closed-form IK items for `ident`, whose geometry is `arm`.
-pub fn emit(arm: &SphericalWristArm, ident: &syn::Ident) -> TokenStream {
-    let geometry = geometry(arm);
-    let doc_geometry = format!(
-        "The geometry of the closed-form inverse kinematics, derived from the DH table at compile \
-         time: joint axes as lines at q = 0 (wrist centre at q = 0: {:?} m; wrist centre in tool \
-         coordinates: {:?} m). The emitted solver has it folded in; \
-         `INVERSE_GEOMETRY.solve(pose, seed, Self::forward_parts)` is the runtime reference it is \
-         tested against.",
-        arm.wrist_centre_zero, arm.wrist_centre_in_tool
+/// The closed-form IK items for `ident`, whose plan is `plan` and whose bound on the solutions of
+/// one pose is `most`. `sin_cos_forward`: whether the type has `forward_parts_sin_cos` (all joints
+/// revolute), with which branches are verified from the sines and cosines the solver already has.
+pub fn emit(plan: &Plan, most: usize, ident: &syn::Ident, sin_cos_forward: bool) -> TokenStream {
+    let plan_literal = plan_literal::plan(plan);
+    let verify = if sin_cos_forward {
+        quote!(|sin_cos: &[(f64, f64); 6], _q: &[f64; 6]| Self::forward_parts_sin_cos(sin_cos))
+    } else {
+        quote!(|_sin_cos: &[(f64, f64); 6], q: &[f64; 6]| Self::forward_parts(q))
+    };
+    let doc_plan = format!(
+        "The plan of the closed-form inverse kinematics ({}), derived from the DH table at compile \
+         time: the steps and their constants, from the joint axes as lines at q = 0. \
+         `inverse` runs it (`dh_runtime::ik::plan::Plan::solve_into`).",
+        plan.family_name()
     );
-    let solver::Emitted {
-        inverse_into,
-        wrist_centre,
-        constants,
-    } = solver::emit(arm, ident);
-    let inverse_into = super::fold::prune_unused_lets(inverse_into);
+    let doc_most = format!(
+        "The most solutions one pose can have within the joint limits ({most}): the capacity of \
+         the solution set `inverse` returns, `dh_runtime::Solutions<6, {most}>`, which takes \
+         {} bytes on the stack.",
+        8 + 48 * most
+    );
+    let wrist_centre = match (&plan.family, plan.reversed) {
+        (Family::Spherical(spherical), false) => {
+            let [x, y, z] = spherical.wrist_in_tool.map(typed_float);
+            quote! {
+                /// The wrist centre of a tool pose: the point where joint axes 4, 5 and 6 meet
+                /// when the tool is at `pose` (the write-up's equation (1), for any tool).
+                #[inline]
+                pub fn wrist_centre(
+                    pose: &::dh_runtime::nalgebra::Isometry3<f64>,
+                ) -> ::dh_runtime::nalgebra::Point3<f64> {
+                    pose * ::dh_runtime::nalgebra::Point3::new(#x, #y, #z)
+                }
+            }
+        }
+        _ => TokenStream::new(),
+    };
+    let most_literal = proc_macro2::Literal::usize_unsuffixed(most);
     quote! {
         impl #ident {
-            #[doc = #doc_geometry]
-            pub const INVERSE_GEOMETRY: ::dh_runtime::ik::SphericalWristArm = #geometry;
+            #[doc = #doc_plan]
+            pub const IK_PLAN: ::dh_runtime::__private::Plan = #plan_literal;
 
-            #constants
+            #[doc = #doc_most]
+            pub const MOST_SOLUTIONS: usize = #most_literal;
 
-            /// The wrist centre of a tool pose: the point where joint axes 4, 5 and 6 meet when the
-            /// tool is at `pose` (the write-up's equation (1), for any tool).
-            #[inline]
-            pub fn wrist_centre(
+            #wrist_centre
+
+            /// The closed-form solver, specialised to this arm: every solution (or one per
+            /// branch) within the limits into `solutions` (which must be empty); `seed` supplies
+            /// the joints kept at singularities.
+            #[inline(always)]
+            fn inverse_into<const C: usize>(
                 pose: &::dh_runtime::nalgebra::Isometry3<f64>,
-            ) -> ::dh_runtime::nalgebra::Point3<f64> {
-                #wrist_centre
+                seed: &[f64; 6],
+                mode: ::dh_runtime::__private::Mode,
+                solutions: &mut ::dh_runtime::Solutions<6, C>,
+            ) -> ::core::result::Result<(), ::dh_runtime::IkError> {
+                // A `static`, so that the plan's fields are loads from constant memory, which the
+                // compiler folds once the interpreter is inlined.
+                static PLAN: ::dh_runtime::__private::Plan = #ident::IK_PLAN;
+                PLAN.solve_into(
+                    pose,
+                    seed,
+                    mode,
+                    solutions,
+                    #verify,
+                    |joint| ::dh_runtime::__private::Cow::Borrowed(Self::JOINT_NAMES[joint]),
+                )
             }
 
-            #inverse_into
+            /// Every solution (or one per branch) of `pose` in a new set, built in place inside
+            /// the result so that it is never copied on return.
+            #[inline(always)]
+            fn inverse_set<const C: usize>(
+                pose: &::dh_runtime::nalgebra::Isometry3<f64>,
+                seed: &[f64; 6],
+                mode: ::dh_runtime::__private::Mode,
+            ) -> ::core::result::Result<::dh_runtime::Solutions<6, C>, ::dh_runtime::IkError> {
+                let mut result = ::core::result::Result::Ok(::dh_runtime::Solutions::new());
+                if let ::core::result::Result::Ok(solutions) = &mut result {
+                    if let ::core::result::Result::Err(error) =
+                        Self::inverse_into(pose, seed, mode, solutions)
+                    {
+                        result = ::core::result::Result::Err(error);
+                    }
+                }
+                result
+            }
 
             /// The solution nearest to `current` by the weighted squared joint distance
             /// Σ wᵢ (qᵢ − currentᵢ)², over every branch and every 2π-equivalent within the limits.
-            /// `current` also supplies the joint values kept at singularities (joint 1 with the
-            /// wrist centre on axis 1, joint 4 when axes 4 and 6 line up).
+            /// `current` also supplies the joint values kept at singularities.
             ///
             /// Errors: as [`InverseKinematics::inverse`](::dh_runtime::InverseKinematics::inverse),
             /// and [`IkError::InvalidJoints`](::dh_runtime::IkError::InvalidJoints) for a non-finite
@@ -132,16 +123,16 @@ pub fn emit(arm: &SphericalWristArm, ident: &syn::Ident) -> TokenStream {
             ) -> ::core::result::Result<[f64; 6], ::dh_runtime::IkError> {
                 if !current.iter().all(|x| x.is_finite()) {
                     return ::core::result::Result::Err(::dh_runtime::IkError::InvalidJoints {
-                        reason: "`current` has a non-finite value".into(),
+                        reason: ::dh_runtime::__private::Cow::Borrowed("`current` has a non-finite value"),
                     });
                 }
                 if !weights.iter().all(|w| w.is_finite() && *w >= 0.0) {
                     return ::core::result::Result::Err(::dh_runtime::IkError::InvalidJoints {
-                        reason: "the weights must be finite and non-negative".into(),
+                        reason: ::dh_runtime::__private::Cow::Borrowed("the weights must be finite and non-negative"),
                     });
                 }
-                let mut solutions = ::dh_runtime::Solutions::new();
-                Self::inverse_into(pose, current, &mut solutions)?;
+                let mut solutions = ::dh_runtime::Solutions::<6, #most_literal>::new();
+                Self::inverse_into(pose, current, ::dh_runtime::__private::Mode::Every, &mut solutions)?;
                 // As `Solutions::nearest` (the first of equal minima), each distance computed once.
                 let mut nearest: ::core::option::Option<(f64, [f64; 6])> = ::core::option::Option::None;
                 for q in solutions.iter() {
@@ -152,35 +143,40 @@ pub fn emit(arm: &SphericalWristArm, ident: &syn::Ident) -> TokenStream {
                         nearest = ::core::option::Option::Some((distance, *q));
                     }
                 }
-                nearest.map(|(_, q)| q).ok_or_else(|| {
-                    ::dh_runtime::ik::spherical_wrist::Failures::default()
-                        .error(&Self::IK_JOINT_NAMES, &Self::IK_LIMITS)
-                })
+                match nearest {
+                    ::core::option::Option::Some((_, q)) => ::core::result::Result::Ok(q),
+                    // `inverse_into` returns an error rather than no solution.
+                    ::core::option::Option::None => ::core::unreachable!(),
+                }
             }
         }
 
         impl ::dh_runtime::InverseKinematics<6> for #ident {
-            /// Every solution within the joint limits, in closed form: shoulder × elbow × wrist
-            /// branches (up to 8), each with every 2π-equivalent inside the limits, each branch
-            /// checked by the generated forward kinematics from the branch's sines and cosines
-            /// (1e-9 m, 1e-9 rad). Order: shoulder, elbow, wrist
-            /// branch, then the equivalents in ascending lexicographic order. Singular joints
-            /// (joint 1 with the wrist centre on axis 1, joint 4 at a wrist singularity) are 0.
+            type Solutions = ::dh_runtime::Solutions<6, #most_literal>;
+            // One solution per branch: at most 8.
+            type Branches = ::dh_runtime::Solutions<6, { ::dh_runtime::__private::BRANCHES }>;
+
+            /// Every solution within the joint limits, in closed form: every configuration
+            /// branch, each with every 2π-equivalent inside the limits, each branch checked by the
+            /// generated forward kinematics (1e-9 m, 1e-9 rad). Order: the branches as the plan's
+            /// steps enumerate them, then the equivalents in ascending lexicographic order.
+            /// Joints that a singular pose leaves free are 0.
             #[inline]
             fn inverse(
                 &self,
                 pose: &::dh_runtime::nalgebra::Isometry3<f64>,
-            ) -> ::core::result::Result<::dh_runtime::Solutions<6>, ::dh_runtime::IkError> {
-                // Built in place inside the result, so the 3 KB set is never copied on return.
-                let mut result = ::core::result::Result::Ok(::dh_runtime::Solutions::new());
-                if let ::core::result::Result::Ok(solutions) = &mut result {
-                    if let ::core::result::Result::Err(error) =
-                        Self::inverse_into(pose, &[0.0; 6], solutions)
-                    {
-                        result = ::core::result::Result::Err(error);
-                    }
-                }
-                result
+            ) -> ::core::result::Result<Self::Solutions, ::dh_runtime::IkError> {
+                Self::inverse_set(pose, &[0.0; 6], ::dh_runtime::__private::Mode::Every)
+            }
+
+            /// One solution per configuration branch, each joint the 2π-equivalent nearest 0
+            /// within its limits.
+            #[inline]
+            fn inverse_branches(
+                &self,
+                pose: &::dh_runtime::nalgebra::Isometry3<f64>,
+            ) -> ::core::result::Result<Self::Branches, ::dh_runtime::IkError> {
+                Self::inverse_set(pose, &[0.0; 6], ::dh_runtime::__private::Mode::Branches)
             }
 
             /// The solution nearest to `current` (every joint weighted 1); see

@@ -1,30 +1,47 @@
-//! Inverse kinematics: structure analysis at compile time and emission of the solver.
+//! Inverse kinematics: the plan built at compile time and the emission of its solver.
 //!
-//! `ik: closed` (the default) runs [`dh_runtime::ik::analyse`] on the description and emits the
-//! closed-form solver as straight-line code specialised to the arm ([`closed`], [`solver`], with
-//! the constant folding of [`fold`]); a structure outside
-//! the class is a compile error that says what was found and how to proceed. `ik: numeric` emits the
-//! runtime's numeric solver ([`numeric`]); `ik: none` emits nothing.
+//! `ik: closed` (the default) builds the arm's plan ([`dh_runtime::ik::plan::Plan::build`]),
+//! runs the IK self-check on it (`self_check::inverse`) and emits it ([`closed`]); an arm outside
+//! the families is a compile error that says what was found, points at the rows of the joints
+//! involved and says how to proceed. `ik: numeric` emits the runtime's numeric solver
+//! ([`numeric`]); `ik: none` emits nothing.
 
 mod closed;
-mod fold;
-mod literal;
 mod numeric;
-mod solver;
+mod plan_literal;
 
+use dh_runtime::ik::plan::{most_solutions, NotClosedForm, Plan};
 use dh_runtime::{Description, IkMode};
 use proc_macro2::TokenStream;
 
-/// The `InverseKinematics` impl (and inherent IK items) for `ident`, or why none can be derived
-/// (a message for a compile error attached to the `file = "..."` literal).
-pub fn emit(description: &Description, ident: &syn::Ident) -> Result<TokenStream, String> {
+/// Why no IK could be emitted.
+#[derive(Debug)]
+pub enum Refusal {
+    /// The arm has no closed form.
+    NotClosedForm(NotClosedForm),
+    /// The IK self-check failed (a bug in dh-runtime's plan or dh-macro).
+    SelfCheck(String),
+}
+
+/// The `InverseKinematics` impl (and inherent IK items) for `ident`, or why none can be derived.
+/// `sin_cos_forward`: whether the type has `forward_parts_sin_cos`.
+pub fn emit(
+    description: &Description,
+    ident: &syn::Ident,
+    sin_cos_forward: bool,
+) -> Result<TokenStream, Refusal> {
     match description.ik {
         IkMode::None => Ok(TokenStream::new()),
         IkMode::Numeric => Ok(numeric::emit(description, ident)),
         IkMode::Closed => {
-            let arm = dh_runtime::ik::analyse(description)
-                .map_err(|refusal| format!("robot `{}`: {}", description.name, refusal.reason))?;
-            Ok(closed::emit(&arm, ident))
+            let plan = Plan::build(description).map_err(Refusal::NotClosedForm)?;
+            crate::self_check::inverse(description, &plan).map_err(Refusal::SelfCheck)?;
+            Ok(closed::emit(
+                &plan,
+                most_solutions(&plan),
+                ident,
+                sin_cos_forward,
+            ))
         }
     }
 }
@@ -32,24 +49,27 @@ pub fn emit(description: &Description, ident: &syn::Ident) -> Result<TokenStream
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    fn load(file: &str) -> Description {
-        let path = format!("{}/../robots/{file}", env!("CARGO_MANIFEST_DIR"));
-        Description::from_file(&path).unwrap_or_else(|e| panic!("{path}: {e}"))
-    }
+    use crate::test_robots::load;
 
     #[test]
     fn closed_form_parses_as_items() {
-        let tokens = emit(&load("kr210.yaml"), &syn::parse_quote!(Kr210)).unwrap();
-        let file: syn::File = syn::parse2(tokens).unwrap();
-        assert_eq!(file.items.len(), 2);
+        for file in ["kr210.yaml", "ur5.yaml", "stanford.yaml"] {
+            let tokens = emit(
+                &load(file),
+                &syn::parse_quote!(Robot),
+                file != "stanford.yaml",
+            )
+            .unwrap_or_else(|e| panic!("{file}: {e:?}"));
+            let file: syn::File = syn::parse2(tokens).unwrap();
+            assert_eq!(file.items.len(), 2);
+        }
     }
 
     #[test]
     fn numeric_parses_as_items() {
         let mut description = load("kr210.yaml");
         description.ik = IkMode::Numeric;
-        let tokens = emit(&description, &syn::parse_quote!(Kr210)).unwrap();
+        let tokens = emit(&description, &syn::parse_quote!(Kr210), true).unwrap();
         let file: syn::File = syn::parse2(tokens).unwrap();
         assert_eq!(file.items.len(), 2);
     }
@@ -58,23 +78,31 @@ mod tests {
     fn none_emits_nothing() {
         let mut description = load("kr210.yaml");
         description.ik = IkMode::None;
-        assert!(emit(&description, &syn::parse_quote!(Kr210))
+        assert!(emit(&description, &syn::parse_quote!(Kr210), true)
             .unwrap()
             .is_empty());
     }
 
     #[test]
-    fn non_spherical_wrist_is_refused_with_the_reason() {
+    fn an_arm_in_no_family_is_refused_with_the_joints() {
         let mut description = load("kr210.yaml");
         description.joints.to_mut()[5].a = 0.1;
-        let message = emit(&description, &syn::parse_quote!(Kr210)).unwrap_err();
-        assert!(
-            message.contains("joint axes 4, 5, 6 do not meet"),
-            "{message}"
-        );
-        assert!(
-            message.contains("`ik: numeric`") && message.contains("`ik: none`"),
-            "{message}"
-        );
+        description.joints.to_mut()[2].alpha = 0.3;
+        match emit(&description, &syn::parse_quote!(Kr210), true) {
+            Err(Refusal::NotClosedForm(refusal)) => {
+                let message = refusal.to_string();
+                assert!(
+                    message.contains("joint axes 4, 5 and 6 do not meet"),
+                    "{message}"
+                );
+                assert!(refusal.joints().contains(&6), "{refusal:?}");
+                assert!(
+                    refusal.help().contains("`ik: numeric`"),
+                    "{}",
+                    refusal.help()
+                );
+            }
+            other => panic!("expected a refusal, got {other:?}"),
+        }
     }
 }

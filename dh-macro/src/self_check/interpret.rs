@@ -1,10 +1,13 @@
 //! A tiny interpreter for the straight-line code the macro emits, so that the self-check runs the
 //! emitted tokens themselves, not only the graph they were printed from.
 //!
-//! It understands exactly the emitted subset — `let` of a value or of a `(sin, cos)` pair, `f64`
-//! literals, names, `q[i]`, `+ - *`, unary `-`, parentheses, `::dh_runtime::trig::sin_cos(x)` and
-//! its `.0` / `.1`, and std's `.sin()`, `.cos()`, `.sin_cos()` — and evaluates it with Rust's own
-//! operator grouping (syn parses it as rustc does), f64 arithmetic and the same trigonometry.
+//! It understands exactly the emitted subset — `let` of a value or of a `(sin, cos)` pair (from
+//! `::dh_runtime::__private::sin_cos(x)`, std's `.sin_cos()`, or the input `sin_cos[i]`), `f64`
+//! literals, names, `q[i]`, `+ - *`, unary `-`, parentheses, the `.0` / `.1` of a `sin_cos`, std's
+//! `.sin()`, `.cos()` — and the assembly of a function's result: `(Matrix3::new(..),
+//! Vector3::new(..))` or an array of `Self::isometry(Matrix3::new(..), Vector3::new(..))`, all
+//! paths in full. It evaluates them with Rust's own operator grouping (syn parses it as rustc
+//! does), f64 arithmetic and the same trigonometry.
 
 use std::collections::HashMap;
 
@@ -18,7 +21,47 @@ pub struct Compiled {
 }
 
 impl Compiled {
-    /// Parses `statements` and each output's entry expressions.
+    /// Parses a whole emitted function body: its statements, then the result expression that
+    /// assembles the outputs (see the module docs).
+    pub fn function(body: &TokenStream) -> Result<Self, String> {
+        let block: syn::Block = syn::parse2(quote! { { #body } }).map_err(unparsable)?;
+        let mut statements = block.stmts;
+        let Some(syn::Stmt::Expr(result, None)) = statements.pop() else {
+            return Err(unsupported("a function body without a result expression"));
+        };
+        let entries = match &result {
+            syn::Expr::Tuple(tuple) => vec![pose_entries(tuple.elems.iter())?],
+            syn::Expr::Array(array) => array
+                .elems
+                .iter()
+                .map(|element| match element {
+                    syn::Expr::Call(call) if is_path(&call.func, &["Self", "isometry"], false) => {
+                        pose_entries(call.args.iter())
+                    }
+                    _ => Err(unsupported(
+                        "an array element that is not `Self::isometry(..)`",
+                    )),
+                })
+                .collect::<Result<Vec<_>, _>>()?,
+            _ => {
+                return Err(unsupported(
+                    "a result that is not a pose or an array of poses",
+                ))
+            }
+        };
+        Ok(Compiled {
+            statements,
+            entries,
+        })
+    }
+
+    /// Runs a body over the joints' `(sin, cos)` pairs (`forward_parts_sin_cos`).
+    pub fn run_sin_cos(&self, sin_cos: &[(f64, f64)]) -> Result<Vec<[[f64; 4]; 3]>, String> {
+        self.execute(&[], sin_cos)
+    }
+
+    /// Parses `statements` and each output's entry expressions (tests of the parts of a body).
+    #[cfg(test)]
     pub fn new(statements: &TokenStream, entries: &[[TokenStream; 12]]) -> Result<Self, String> {
         let block: syn::Block = syn::parse2(quote! { { #statements } }).map_err(unparsable)?;
         let entries = entries
@@ -38,8 +81,13 @@ impl Compiled {
 
     /// Runs the body at joint values `q`: the twelve entries of every output.
     pub fn run(&self, q: &[f64]) -> Result<Vec<[[f64; 4]; 3]>, String> {
+        self.execute(q, &[])
+    }
+
+    fn execute(&self, q: &[f64], sin_cos: &[(f64, f64)]) -> Result<Vec<[[f64; 4]; 3]>, String> {
         let mut machine = Machine {
             q,
+            sin_cos,
             values: HashMap::new(),
         };
         for statement in &self.statements {
@@ -66,8 +114,53 @@ fn unsupported(what: &str) -> String {
     format!("dh-macro's self-check met {what} in the generated code; this is a bug in dh-macro")
 }
 
+/// The twelve entries (row-major, translation last in each row) of
+/// `(Matrix3::new(r00, r01, .., r22), Vector3::new(x, y, z))` given as its two arguments.
+fn pose_entries<'a>(
+    mut parts: impl Iterator<Item = &'a syn::Expr>,
+) -> Result<Vec<syn::Expr>, String> {
+    let constructor = |expression: Option<&syn::Expr>, name: &str, count: usize| match expression {
+        Some(syn::Expr::Call(call))
+            if is_path(&call.func, &["dh_runtime", "nalgebra", name, "new"], true)
+                && call.args.len() == count =>
+        {
+            Ok(call.args.iter().cloned().collect::<Vec<_>>())
+        }
+        _ => Err(unsupported(&format!(
+            "a pose part that is not `::dh_runtime::nalgebra::{name}::new` with {count} values"
+        ))),
+    };
+    let rotation = constructor(parts.next(), "Matrix3", 9)?;
+    let translation = constructor(parts.next(), "Vector3", 3)?;
+    if parts.next().is_some() {
+        return Err(unsupported("a pose of more than two parts"));
+    }
+    let mut entries = Vec::with_capacity(12);
+    for row in 0..3 {
+        entries.extend(rotation[3 * row..3 * row + 3].iter().cloned());
+        entries.push(translation[row].clone());
+    }
+    Ok(entries)
+}
+
+/// Whether `function` is the path `segments` (with a leading `::` when `rooted`).
+fn is_path(function: &syn::Expr, segments: &[&str], rooted: bool) -> bool {
+    let syn::Expr::Path(path) = function else {
+        return false;
+    };
+    let names: Vec<String> = path
+        .path
+        .segments
+        .iter()
+        .map(|s| s.ident.to_string())
+        .collect();
+    path.path.leading_colon.is_some() == rooted && names == segments
+}
+
 struct Machine<'a> {
     q: &'a [f64],
+    /// The joints' `(sin, cos)` pairs, for `sin_cos[i]`.
+    sin_cos: &'a [(f64, f64)],
     values: HashMap<String, f64>,
 }
 
@@ -101,10 +194,26 @@ impl Machine<'_> {
         Ok(())
     }
 
-    /// `(sin x, cos x)` when `expression` is `::dh_runtime::trig::sin_cos(x)` (evaluated by that
+    /// `(sin x, cos x)` when `expression` is `::dh_runtime::__private::sin_cos(x)` (evaluated by that
     /// very function) or std's `x.sin_cos()`; `None` for anything else.
     fn sin_cos(&self, expression: &syn::Expr) -> Result<Option<(f64, f64)>, String> {
         match expression {
+            syn::Expr::Index(index) if matches!(&*index.expr, syn::Expr::Path(p) if p.path.is_ident("sin_cos")) =>
+            {
+                let syn::Expr::Lit(syn::ExprLit {
+                    lit: syn::Lit::Int(i),
+                    ..
+                }) = &*index.index
+                else {
+                    return Err(unsupported("a `sin_cos` index that is not a literal"));
+                };
+                let i: usize = i.base10_parse().map_err(|e| e.to_string())?;
+                self.sin_cos
+                    .get(i)
+                    .copied()
+                    .map(Some)
+                    .ok_or_else(|| unsupported("an index outside `sin_cos`"))
+            }
             syn::Expr::Call(call) if call.args.len() == 1 && is_trig_sin_cos(&call.func) => {
                 Ok(Some(dh_runtime::trig::sin_cos(self.eval(&call.args[0])?)))
             }
@@ -184,18 +293,9 @@ impl Machine<'_> {
     }
 }
 
-/// Whether `function` is the path `::dh_runtime::trig::sin_cos`.
+/// Whether `function` is the path `::dh_runtime::__private::sin_cos`.
 fn is_trig_sin_cos(function: &syn::Expr) -> bool {
-    let syn::Expr::Path(path) = function else {
-        return false;
-    };
-    let segments: Vec<String> = path
-        .path
-        .segments
-        .iter()
-        .map(|s| s.ident.to_string())
-        .collect();
-    path.path.leading_colon.is_some() && segments == ["dh_runtime", "trig", "sin_cos"]
+    is_path(function, &["dh_runtime", "__private", "sin_cos"], true)
 }
 
 #[cfg(test)]
@@ -225,9 +325,9 @@ mod tests {
     #[test]
     fn evaluates_the_runtime_sin_cos_and_its_fields() {
         let statements = quote! {
-            let (s1, c1) = ::dh_runtime::trig::sin_cos(q[0] + q[1]);
-            let s2 = ::dh_runtime::trig::sin_cos(q[1]).0;
-            let c3 = ::dh_runtime::trig::sin_cos(2.0 * q[0]).1;
+            let (s1, c1) = ::dh_runtime::__private::sin_cos(q[0] + q[1]);
+            let s2 = ::dh_runtime::__private::sin_cos(q[1]).0;
+            let c3 = ::dh_runtime::__private::sin_cos(2.0 * q[0]).1;
         };
         let entries: [TokenStream; 12] = std::array::from_fn(|n| match n {
             0 => quote! { s1 },

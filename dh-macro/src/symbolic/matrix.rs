@@ -162,21 +162,10 @@ impl Transform {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use std::borrow::Cow;
     use std::f64::consts::FRAC_PI_2;
 
     fn joint(alpha: f64, a: f64, d: f64, theta: f64) -> Joint {
-        Joint {
-            name: Cow::Borrowed("j"),
-            kind: JointKind::Revolute,
-            alpha,
-            a,
-            d,
-            theta,
-            sign: 1.0,
-            limits: None,
-            velocity: None,
-        }
+        Joint::revolute("j", alpha, a, d, theta)
     }
 
     #[test]

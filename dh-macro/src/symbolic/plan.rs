@@ -143,16 +143,20 @@ mod tests {
     use crate::symbolic::render::text_document;
     use crate::test_robots;
 
+    /// The KR210's tool pose as planned today: a change in the simplification or the association
+    /// search shows here first (the `tests` crate checks the same figures on the generated code).
     #[test]
-    fn kr210_pose_is_cheap() {
+    fn kr210_pose_costs_6_sin_cos_49_multiplications_26_additions() {
         let model = Model::new(&test_robots::kr210());
         let plan = Plan::new(&model);
         let counts = plan.forward.counts();
         println!("{}", text_document(&model.shown));
-        println!("{counts:?}");
-        assert_eq!(counts.sin_cos, 6);
-        assert!(counts.multiplications <= 50, "{counts:?}");
-        assert!(counts.additions <= 30, "{counts:?}");
+        let expected = Counts {
+            sin_cos: 6,
+            multiplications: 49,
+            additions: 26,
+        };
+        assert_eq!(counts, expected);
     }
 
     #[test]

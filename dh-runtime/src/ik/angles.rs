@@ -1,20 +1,36 @@
 //! Joint angles modulo 2π: wrapping, and every 2π-equivalent of an angle inside a joint's limits.
 
-use std::f64::consts::{PI, TAU};
+use core::f64::consts::{PI, TAU};
+
+use crate::math;
 
 /// How far (radians) a value may lie outside a limit and still count as inside; such a value is
 /// clamped onto the limit (it reproduces the pose to the same tolerance).
 pub const LIMIT_TOLERANCE: f64 = 1e-12;
 
-/// Most 2π-equivalents of one joint the solver enumerates (the compile-time capacity check keeps the
-/// product over all joints within [`Solutions::CAPACITY`](crate::Solutions::CAPACITY)).
+/// Most 2π-equivalents of one joint the solver enumerates (the compile-time bound on the solutions of
+/// a pose counts them, and sizes the robot's solution set by it).
 pub const MAX_EQUIVALENTS: usize = 8;
+
+/// Whether `[lower, upper]` spans a whole number of turns (within [`LIMIT_TOLERANCE`] relative to
+/// the span): then the upper end is the lower end turned, and the range is taken as half-open,
+/// `[lower, upper)`, so that a joint limited to exactly ±180° has one value per angle, not two.
+#[inline(always)]
+pub fn whole_turns(lower: f64, upper: f64) -> bool {
+    let span = upper - lower;
+    if span < TAU - 1e-6 {
+        return false;
+    }
+    // A positive span well within `u32`: the cast rounds as `floor` would, without a libm call.
+    let turns = (span / TAU + 0.5) as u32 as f64;
+    (span - turns * TAU).abs() <= LIMIT_TOLERANCE * (1.0 + span)
+}
 
 /// `angle` wrapped into `(−π, π]`.
 ///
 /// ```
 /// use dh_runtime::ik::angles::wrap;
-/// assert!((wrap(3.0 * std::f64::consts::PI) - std::f64::consts::PI).abs() < 1e-15);
+/// assert!((wrap(3.0 * core::f64::consts::PI) - core::f64::consts::PI).abs() < 1e-15);
 /// assert_eq!(wrap(0.5), 0.5);
 /// ```
 #[inline]
@@ -23,7 +39,7 @@ pub fn wrap(angle: f64) -> f64 {
         return angle;
     }
     // rem_euclid stays within [0, 2π) even for huge angles (whose digits are noise anyway).
-    let wrapped = (angle + PI).rem_euclid(TAU) - PI;
+    let wrapped = math::rem_euclid(angle + PI, TAU) - PI;
     if wrapped <= -PI {
         wrapped + TAU
     } else {
@@ -31,15 +47,23 @@ pub fn wrap(angle: f64) -> f64 {
     }
 }
 
-/// The most 2π-equivalents any angle can have inside `[lower, upper]`.
+/// The most 2π-equivalents any angle can have inside `[lower, upper]` (a range of whole turns
+/// counts as half-open, see [`whole_turns`]).
 ///
 /// ```
 /// use dh_runtime::ik::angles::max_equivalents;
 /// assert_eq!(max_equivalents(-350f64.to_radians(), 350f64.to_radians()), 2);
 /// assert_eq!(max_equivalents(-45f64.to_radians(), 85f64.to_radians()), 1);
+/// assert_eq!(max_equivalents(-180f64.to_radians(), 180f64.to_radians()), 1);
+/// assert_eq!(max_equivalents(-360f64.to_radians(), 360f64.to_radians()), 2);
 /// ```
 pub fn max_equivalents(lower: f64, upper: f64) -> usize {
-    ((upper - lower + 2.0 * LIMIT_TOLERANCE) / TAU).floor() as usize + 1
+    let n = if whole_turns(lower, upper) {
+        math::floor((upper - lower) / TAU + 0.5) as usize
+    } else {
+        math::floor((upper - lower + 2.0 * LIMIT_TOLERANCE) / TAU) as usize + 1
+    };
+    n.min(MAX_EQUIVALENTS)
 }
 
 /// The 2π-equivalents of `angle` inside `[lower, upper]` as an arithmetic progression: the smallest
@@ -56,7 +80,13 @@ pub fn equivalent_range(angle: f64, limits: Option<(f64, f64)>) -> (f64, usize) 
     } else {
         wrap(angle)
     };
-    let (low, high) = (lower - LIMIT_TOLERANCE, upper + LIMIT_TOLERANCE);
+    let low = lower - LIMIT_TOLERANCE;
+    // A range of whole turns is half-open: the upper end is the lower end once more.
+    let high = if whole_turns(lower, upper) {
+        upper - LIMIT_TOLERANCE
+    } else {
+        upper + LIMIT_TOLERANCE
+    };
     let mut first = base;
     while first - TAU >= low {
         first -= TAU;
@@ -66,7 +96,8 @@ pub fn equivalent_range(angle: f64, limits: Option<(f64, f64)>) -> (f64, usize) 
     }
     let mut count = 0;
     let mut value = first;
-    while value <= high && count < MAX_EQUIVALENTS {
+    while (value < high || (value == high && !whole_turns(lower, upper))) && count < MAX_EQUIVALENTS
+    {
         count += 1;
         value += TAU;
     }
@@ -99,7 +130,7 @@ pub fn equivalents(
 
 /// How far the 2π-equivalent of `angle` nearest to `[lower, upper]` lies outside it, and that value.
 pub fn nearest_outside(angle: f64, lower: f64, upper: f64) -> (f64, f64) {
-    let below = angle + TAU * ((upper - angle) / TAU).floor();
+    let below = angle + TAU * math::floor((upper - angle) / TAU);
     let above = below + TAU;
     let (gap_below, gap_above) = (lower - below, above - upper);
     if gap_below <= gap_above {
@@ -151,6 +182,19 @@ mod tests {
             &mut out,
         );
         assert_eq!(&out[..n], &[3.0 - TAU]);
+    }
+
+    #[test]
+    fn whole_turn_ranges_are_half_open() {
+        let mut out = [0.0; MAX_EQUIVALENTS];
+        let half = Some((-PI, PI));
+        assert_eq!(equivalents(PI, half, &mut out), 1);
+        assert_eq!(out[0], -PI);
+        assert_eq!(equivalents(0.3, half, &mut out), 1);
+        let two = Some((-TAU, TAU));
+        assert_eq!(equivalents(0.0, two, &mut out), 2);
+        assert_eq!(&out[..2], &[-TAU, 0.0]);
+        assert!(whole_turns(-PI, PI) && !whole_turns(-3.0, 3.0));
     }
 
     #[test]

@@ -1,17 +1,95 @@
 //! Paden–Kahan subproblems, in the form the closed-form solver needs them: every rotation is carried
 //! as its cosine and sine, so callers chain rotations without evaluating trigonometric functions.
+//!
+//! Constant vectors (joint axes, points, folded geometry) are passed as `[f64; 3]` and combined
+//! through [`scale`], which drops zero terms and multiplications by ±1. The solver is inlined into
+//! generated code with its plan as a `const`, so these tests are decided at compile time and the
+//! machine code is what hand-folded straight-line code would be (`0.0 * x` cannot be folded by the
+//! compiler on its own: it is `-0.0` or NaN for some `x`). In the run-time interpreter they are
+//! cheap, well-predicted branches.
 
 use nalgebra::Vector3;
+
+use crate::math;
 
 /// Relative tolerance within which `|D| > r` in `A cos θ + B sin θ = D` is treated as rounding
 /// (and clamped to the boundary) rather than as "no solution".
 pub const CLAMP_TOLERANCE: f64 = 1e-12;
 
-/// Rotates `v` about the unit axis `axis` by the angle whose cosine and sine are `cos` and `sin`
-/// (Rodrigues' formula).
+/// `k · x` for a constant `k`: `-0.0` for `k = 0` (the additive identity, so a sum drops the term),
+/// `±x` for `k = ±1`.
 #[inline(always)]
-pub fn rotate(axis: &Vector3<f64>, cos: f64, sin: f64, v: &Vector3<f64>) -> Vector3<f64> {
-    v * cos + axis.cross(v) * sin + axis * (axis.dot(v) * (1.0 - cos))
+pub fn scale(k: f64, x: f64) -> f64 {
+    if k == 0.0 {
+        -0.0
+    } else if k == 1.0 {
+        x
+    } else if k == -1.0 {
+        -x
+    } else {
+        k * x
+    }
+}
+
+/// `c · v` for a constant `c`.
+#[inline(always)]
+pub fn dot(c: &[f64; 3], v: &Vector3<f64>) -> f64 {
+    scale(c[0], v.x) + scale(c[1], v.y) + scale(c[2], v.z)
+}
+
+/// `c × v` for a constant `c`.
+#[inline(always)]
+pub fn cross(c: &[f64; 3], v: &Vector3<f64>) -> Vector3<f64> {
+    Vector3::new(
+        scale(c[1], v.z) + scale(-c[2], v.y),
+        scale(c[2], v.x) + scale(-c[0], v.z),
+        scale(c[0], v.y) + scale(-c[1], v.x),
+    )
+}
+
+/// `k · c` for a constant vector `c` and a runtime scalar `k`.
+#[inline(always)]
+pub fn times(c: &[f64; 3], k: f64) -> Vector3<f64> {
+    Vector3::new(scale(c[0], k), scale(c[1], k), scale(c[2], k))
+}
+
+/// The constant `c` as a vector.
+#[inline(always)]
+pub fn vector(c: &[f64; 3]) -> Vector3<f64> {
+    Vector3::new(c[0], c[1], c[2])
+}
+
+/// `m · v` for a constant matrix `m` (rows).
+#[inline(always)]
+pub fn mat_vec(m: &[[f64; 3]; 3], v: &Vector3<f64>) -> Vector3<f64> {
+    Vector3::new(dot(&m[0], v), dot(&m[1], v), dot(&m[2], v))
+}
+
+/// `v` without its component along the constant unit `axis`.
+#[inline(always)]
+pub fn perpendicular(axis: &[f64; 3], v: &Vector3<f64>) -> Vector3<f64> {
+    let along = dot(axis, v);
+    Vector3::new(
+        v.x - scale(axis[0], along),
+        v.y - scale(axis[1], along),
+        v.z - scale(axis[2], along),
+    )
+}
+
+/// Rotates `v` about the constant unit `axis` by the angle whose cosine and sine are `cos` and
+/// `sin` (Rodrigues' formula). About ±e_k the k-th component is `v_k` itself, exactly.
+#[inline(always)]
+pub fn rotate(axis: &[f64; 3], cos: f64, sin: f64, v: &Vector3<f64>) -> Vector3<f64> {
+    let across = cross(axis, v);
+    let along = dot(axis, v) * (1.0 - cos);
+    let component = |i: usize| {
+        if axis[i] == 1.0 || axis[i] == -1.0 {
+            v[i]
+        } else {
+            v[i] * cos + across[i] * sin + scale(axis[i], along)
+        }
+    };
+    Vector3::new(component(0), component(1), component(2))
 }
 
 /// The solutions of `A cos θ + B sin θ = D`, as `(cos θ, sin θ)` pairs.
@@ -42,7 +120,7 @@ pub fn harmonic(a: f64, b: f64, d: f64, r2: f64, degenerate_r2: f64) -> Harmonic
     let margin = r2 - d2;
     if margin < 0.0 {
         // |D| > r: accept rounding-level excess as the boundary case, reject anything larger.
-        let r = r2.sqrt();
+        let r = math::sqrt(r2);
         let excess = d.abs() - r;
         if excess > CLAMP_TOLERANCE * r {
             return Harmonic::None { excess };
@@ -53,22 +131,57 @@ pub fn harmonic(a: f64, b: f64, d: f64, r2: f64, degenerate_r2: f64) -> Harmonic
     if margin == 0.0 {
         return Harmonic::One(((a * d) / r2, (b * d) / r2));
     }
-    let sigma = margin.sqrt();
-    let inv = 1.0 / r2;
+    harmonic_with_sigma(a, b, d, math::sqrt(margin), 1.0 / r2)
+}
+
+/// The two solutions of `A cos θ + B sin θ = D` given `σ = √(r² − D²)` and `1 / r²`, for callers
+/// that know σ more accurately than `r² − D²` can give it (near `|D| = r` that difference cancels).
+#[inline(always)]
+pub fn harmonic_with_sigma(a: f64, b: f64, d: f64, sigma: f64, inverse_r2: f64) -> Harmonic {
+    if sigma == 0.0 {
+        return Harmonic::One((a * d * inverse_r2, b * d * inverse_r2));
+    }
     Harmonic::Two([
-        ((a * d - b * sigma) * inv, (b * d + a * sigma) * inv),
-        ((a * d + b * sigma) * inv, (b * d - a * sigma) * inv),
+        (
+            (a * d - b * sigma) * inverse_r2,
+            (b * d + a * sigma) * inverse_r2,
+        ),
+        (
+            (a * d + b * sigma) * inverse_r2,
+            (b * d - a * sigma) * inverse_r2,
+        ),
     ])
 }
 
-/// Subproblem 1 in the plane: the rotation about the unit `axis` that turns `from` towards `to`
-/// (both taken perpendicular to `axis`), as unnormalised `(ρ cos θ, ρ sin θ)` with `ρ = |from⊥||to⊥|`.
+/// Subproblem 1 in the plane: the rotation about the constant unit `axis` that turns `from` towards
+/// `to` (both taken perpendicular to `axis`), as unnormalised `(ρ cos θ, ρ sin θ)` with
+/// `ρ = |from⊥||to⊥|`.
 #[inline(always)]
-pub fn planar_rotation(axis: &Vector3<f64>, from: &Vector3<f64>, to: &Vector3<f64>) -> (f64, f64) {
+pub fn planar_rotation(axis: &[f64; 3], from: &Vector3<f64>, to: &Vector3<f64>) -> (f64, f64) {
     // Project first: `from · to − (ω·from)(ω·to)` would cancel catastrophically for vectors near ω.
-    let from = from - axis * axis.dot(from);
-    let to = to - axis * axis.dot(to);
-    (from.dot(&to), axis.dot(&from.cross(&to)))
+    let from = perpendicular(axis, from);
+    let to = perpendicular(axis, to);
+    (from.dot(&to), dot(axis, &from.cross(&to)))
+}
+
+/// Subproblem 1 for a constant `from`: as [`planar_rotation`], with `from` already perpendicular
+/// to `axis` and `axis × from` given (both folded at compile time).
+#[inline(always)]
+pub fn planar_rotation_from(
+    axis: &[f64; 3],
+    from: &[f64; 3],
+    from_turned: &[f64; 3],
+    to: &Vector3<f64>,
+) -> (f64, f64) {
+    let to = perpendicular(axis, to);
+    (dot(from, &to), dot(from_turned, &to))
+}
+
+/// `(angle, cos, sin)` of an unnormalised `(ρ cos θ, ρ sin θ)`, or `None` when ρ = 0.
+#[inline(always)]
+pub fn angle_of((rc, rs): (f64, f64)) -> Option<(f64, f64, f64)> {
+    let norm = math::sqrt(rc * rc + rs * rs);
+    (norm > 0.0).then(|| (math::atan2(rs, rc), rc / norm, rs / norm))
 }
 
 #[cfg(test)]
@@ -82,8 +195,21 @@ mod tests {
         let angle = 0.77_f64;
         let expected =
             nalgebra::Rotation3::from_axis_angle(&nalgebra::Unit::new_normalize(axis), angle) * v;
-        let got = rotate(&axis, angle.cos(), angle.sin(), &v);
+        let got = rotate(&[axis.x, axis.y, axis.z], angle.cos(), angle.sin(), &v);
         assert!((got - expected).norm() < 1e-15);
+        let about_z = rotate(&[0.0, 0.0, -1.0], angle.cos(), angle.sin(), &v);
+        assert_eq!(about_z.z, v.z);
+        let expected = nalgebra::Rotation3::from_axis_angle(&-Vector3::z_axis(), angle) * v;
+        assert!((about_z - expected).norm() < 1e-15);
+    }
+
+    #[test]
+    fn folded_products_agree_with_plain_ones() {
+        let c = [0.0, -1.0, 0.25];
+        let v = Vector3::new(0.3, -1.1, 2.0);
+        assert_eq!(dot(&c, &v), vector(&c).dot(&v));
+        assert!((cross(&c, &v) - vector(&c).cross(&v)).norm() < 1e-16);
+        assert_eq!(scale(0.0, 5.0) + 2.0, 2.0);
     }
 
     #[test]
@@ -115,7 +241,7 @@ mod tests {
 
     #[test]
     fn planar_rotation_recovers_the_angle() {
-        let axis = Vector3::new(0.0, 0.0, 1.0);
+        let axis = [0.0, 0.0, 1.0];
         let from = Vector3::new(1.0, 0.0, 0.4);
         let to = rotate(&axis, 0.2_f64.cos(), 0.2_f64.sin(), &from);
         let (c, s) = planar_rotation(&axis, &from, &to);

@@ -14,7 +14,7 @@ const MAX_DEPTH: usize = 64;
 
 /// The value of an expression: `coefficient * q<index> + constant`, or just `constant`.
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub(crate) struct Affine {
+pub struct Affine {
     /// The constant part (radians or metres).
     pub constant: f64,
     /// The joint variable, if the expression mentions one.
@@ -36,7 +36,7 @@ impl Affine {
 
 /// A joint variable `q<index>` with its coefficient and where it was written.
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub(crate) struct Variable {
+pub struct Variable {
     /// The `i` of `q<i>`, as written (1-based by convention; 0 is possible and is the caller's error).
     pub index: u64,
     /// What multiplies the variable; a valid DH row needs exactly `1` or `-1`.
@@ -49,7 +49,7 @@ pub(crate) struct Variable {
 
 /// Why an expression could not be evaluated, and where.
 #[derive(Debug, Clone, PartialEq)]
-pub(crate) struct ExprError {
+pub struct ExprError {
     /// Character offset of the offending token in the expression text.
     pub offset: usize,
     /// Width of the offending token in characters (at least 1).
@@ -184,7 +184,16 @@ struct Parser<'a> {
 }
 
 /// Parses and evaluates `text`.
-pub(crate) fn evaluate(text: &str) -> Result<Affine, ExprError> {
+///
+/// ```
+/// use dh_runtime::loader::expr::evaluate;
+/// let value = evaluate("-q2 + (45/2)deg").unwrap();
+/// assert_eq!(value.variable.map(|v| (v.index, v.coefficient)), Some((2, -1.0)));
+/// assert!((value.constant - 22.5f64.to_radians()).abs() < 1e-15);
+/// let error = evaluate("1 + * 2").unwrap_err();
+/// assert_eq!((error.offset, error.width), (4, 1));
+/// ```
+pub fn evaluate(text: &str) -> Result<Affine, ExprError> {
     let tokens = tokenize(text)?;
     let mut parser = Parser {
         tokens,

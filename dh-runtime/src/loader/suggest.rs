@@ -1,53 +1,37 @@
-//! "Did you mean" suggestions for misspelt keys and values.
+//! "Did you mean" suggestions for misspelt words: the loader's keys and values, and the derive's
+//! attribute keys and file names (`dh-macro` calls [`closest`] too, so that one rule decides what
+//! counts as a typo everywhere).
 
-/// The candidate closest to `word`, if it is a plausible misspelling of it (a small edit distance,
-/// counting a swap of neighbours as one edit, relative to the word's length).
-pub(crate) fn closest<'a>(word: &str, candidates: &[&'a str]) -> Option<&'a str> {
-    let word = word.to_lowercase();
+/// The candidate closest to `word`, if it is a plausible misspelling of it: none but case for a
+/// word of 1 character, at most 1 edit for 2 characters, 2 for 3–5, 3 for longer ones (an edit inserts, deletes or replaces a
+/// character or swaps two neighbours; case is ignored). Of equally close candidates the first wins.
+///
+/// ```
+/// use dh_runtime::loader::suggest::closest;
+/// assert_eq!(closest("alpah", &["alpha", "a", "theta"]), Some(&"alpha"));
+/// assert_eq!(closest("colour", &["alpha", "a", "theta"]), None);
+/// ```
+pub fn closest<'a, S: AsRef<str>>(word: &str, candidates: &'a [S]) -> Option<&'a S> {
     let allowed = match word.chars().count() {
         0 => return None,
+        // only a difference of case
         1 => 0,
         2 => 1,
         3..=5 => 2,
-        _ => 3,
+        // Misspelt keys and names are short: anything long is no misspelling of ours.
+        6..=64 => 3,
+        _ => return None,
     };
+    let word = word.to_lowercase();
     candidates
         .iter()
-        .map(|&candidate| (edit_distance(&word, candidate), candidate))
+        .map(|candidate| {
+            let distance = strsim::osa_distance(&word, &candidate.as_ref().to_lowercase());
+            (distance, candidate)
+        })
         .filter(|&(distance, _)| distance <= allowed)
         .min_by_key(|&(distance, _)| distance)
         .map(|(_, candidate)| candidate)
-}
-
-/// Optimal-string-alignment distance: insertions, deletions, substitutions and adjacent swaps.
-fn edit_distance(a: &str, b: &str) -> usize {
-    let a: Vec<char> = a.chars().collect();
-    let b: Vec<char> = b.chars().collect();
-    // Misspelt keys are short; anything long is no misspelling of ours, and this bounds the work.
-    if a.len() > 64 || b.len() > 64 {
-        return usize::MAX;
-    }
-    let width = b.len() + 1;
-    let mut table = vec![0usize; (a.len() + 1) * width];
-    for (i, row) in table.chunks_mut(width).enumerate() {
-        row[0] = i;
-    }
-    for (j, cell) in table.iter_mut().take(width).enumerate() {
-        *cell = j;
-    }
-    for i in 1..=a.len() {
-        for j in 1..=b.len() {
-            let cost = usize::from(a[i - 1] != b[j - 1]);
-            let mut best = (table[(i - 1) * width + j] + 1)
-                .min(table[i * width + j - 1] + 1)
-                .min(table[(i - 1) * width + j - 1] + cost);
-            if i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1] {
-                best = best.min(table[(i - 2) * width + j - 2] + 1);
-            }
-            table[i * width + j] = best;
-        }
-    }
-    table[a.len() * width + b.len()]
 }
 
 #[cfg(test)]
@@ -58,29 +42,44 @@ mod tests {
         "alpha", "a", "d", "theta", "name", "type", "limits", "velocity",
     ];
 
+    fn suggestion(word: &str, candidates: &[&'static str]) -> Option<&'static str> {
+        closest(word, candidates).copied()
+    }
+
     #[test]
     fn near_misses_are_suggested() {
-        assert_eq!(closest("alpah", JOINT_KEYS), Some("alpha"));
-        assert_eq!(closest("thetta", JOINT_KEYS), Some("theta"));
-        assert_eq!(closest("limit", JOINT_KEYS), Some("limits"));
-        assert_eq!(closest("Velocity", JOINT_KEYS), Some("velocity"));
+        assert_eq!(suggestion("alpah", JOINT_KEYS), Some("alpha"));
+        assert_eq!(suggestion("thetta", JOINT_KEYS), Some("theta"));
+        assert_eq!(suggestion("limit", JOINT_KEYS), Some("limits"));
+        assert_eq!(suggestion("Velocity", JOINT_KEYS), Some("velocity"));
         assert_eq!(
-            closest("modifed", &["modified", "standard"]),
+            suggestion("modifed", &["modified", "standard"]),
             Some("modified")
+        );
+        assert_eq!(suggestion("fiel", &["file"]), Some("file"));
+        assert_eq!(
+            suggestion("unknown_kye.yaml", &["unknown_key.yaml", "unknown_key.rs"]),
+            Some("unknown_key.yaml")
+        );
+        assert_eq!(
+            suggestion("KR210.yaml", &["kr210.yaml"]),
+            Some("kr210.yaml")
         );
     }
 
     #[test]
     fn unrelated_words_are_not() {
-        assert_eq!(closest("colour", JOINT_KEYS), None);
-        assert_eq!(closest("", JOINT_KEYS), None);
-        assert_eq!(closest(&"x".repeat(10_000), JOINT_KEYS), None);
+        assert_eq!(suggestion("colour", JOINT_KEYS), None);
+        assert_eq!(suggestion("", JOINT_KEYS), None);
+        assert_eq!(suggestion("x", JOINT_KEYS), None);
+        assert_eq!(suggestion("A", JOINT_KEYS), Some("a"));
+        assert_eq!(suggestion("robot", &["file"]), None);
+        assert_eq!(suggestion("convention", &["file"]), None);
+        assert_eq!(suggestion(&"x".repeat(10_000), JOINT_KEYS), None);
     }
 
     #[test]
-    fn distances() {
-        assert_eq!(edit_distance("alpah", "alpha"), 1);
-        assert_eq!(edit_distance("kitten", "sitting"), 3);
-        assert_eq!(edit_distance("", "abc"), 3);
+    fn the_first_of_equally_close_candidates_wins() {
+        assert_eq!(suggestion("ab", &["a", "b"]), Some("a"));
     }
 }

@@ -309,7 +309,6 @@ fn note_anchor_and_tag(tree: &mut Tree, mark: Mark, anchor: usize, tagged: bool)
     }
 }
 
-/// Locates a scalar's content on its source line.
 /// The source's lines as characters, one line at a time: scalars arrive in file order, so keeping
 /// the last line keeps locating them linear in the length of the file.
 struct Lines<'s> {
@@ -320,7 +319,7 @@ struct Lines<'s> {
 impl<'s> Lines<'s> {
     fn new(source: &'s str) -> Self {
         Lines {
-            lines: source.split('\n').collect(),
+            lines: super::source_lines(source),
             current: None,
         }
     }
@@ -331,7 +330,7 @@ impl<'s> Lines<'s> {
             let chars = self
                 .lines
                 .get(number.wrapping_sub(1))
-                .map(|line| line.trim_end_matches('\r').chars().collect())
+                .map(|line| line.chars().collect())
                 .unwrap_or_default();
             self.current = Some((number, chars));
         }
@@ -339,6 +338,7 @@ impl<'s> Lines<'s> {
     }
 }
 
+/// Locates a scalar's content on its source line.
 fn scalar(lines: &mut Lines<'_>, text: String, style: TScalarStyle, marker: Marker) -> Scalar {
     let mut mark = Mark::from_marker(marker);
     let quoted = !matches!(style, TScalarStyle::Plain);

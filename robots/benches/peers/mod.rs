@@ -244,3 +244,102 @@ fn from_k(pose: &k::Isometry3<f64>) -> Isometry3<f64> {
         UnitQuaternion::new_normalize(Quaternion::new(r.w, r.x, r.y, r.z)),
     )
 }
+
+/// The `ik-geo` crate's closed-form solver, set up from our description: the joint axes and
+/// the points between them at q = 0 as a product of exponentials (IK-Geo's `h` and `p`), with
+/// consecutive intersecting axes sharing one point (where axes 5 and 6, or 4, 5 and 6, meet), as
+/// its decompositions require. IK-Geo's end frame has the base's orientation at q = 0, so our
+/// tool rotation R_M at q = 0 is divided out of every target.
+pub struct IkGeoPeer {
+    robot: ik_geo::robot::Robot,
+    /// R_Mᵀ: our tool frame's rotation at q = 0, undone.
+    zero_rotation_inverse: UnitQuaternion<f64>,
+}
+
+impl IkGeoPeer {
+    /// The peer of `description`, whose closed-form plan must be the spherical-wrist family with
+    /// parallel axes 2, 3 (IK-Geo's `spherical_two_parallel`) or the three-parallel-axes family
+    /// (`three_parallel_two_intersecting`).
+    pub fn new(description: &Description) -> Self {
+        use dh_runtime::ik::plan::{Family, Geometry, Plan};
+        use ik_geo::nalgebra as na;
+        let plan = Plan::build(description).expect("a closed-form arm");
+        let geometry = Geometry::from_description(description);
+        let zero = geometry.zero;
+        let in_tool = |c: [f64; 3]| (zero * dh_runtime::nalgebra::Point3::from(c)).coords;
+        let mut points: Vec<Vector3<f64>> = geometry.joints.iter().map(|j| j.point).collect();
+        let spherical = match &plan.family {
+            Family::Spherical(s) => {
+                let w = in_tool(s.wrist_in_tool);
+                points[3] = w;
+                points[4] = w;
+                points[5] = w;
+                true
+            }
+            Family::Parallel(p) => {
+                let w = in_tool(p.intersection_in_tool);
+                points[4] = w;
+                points[5] = w;
+                false
+            }
+        };
+        let h = na::Matrix3x6::from_fn(|r, c| geometry.joints[c].direction[r]);
+        let p = ik_geo::inverse_kinematics::auxiliary::Matrix3x7::from_fn(|r, c| match c {
+            0 => points[0][r],
+            6 => zero.translation.vector[r] - points[5][r],
+            _ => points[c][r] - points[c - 1][r],
+        });
+        let robot = if spherical {
+            ik_geo::robot::spherical_two_parallel(h, p)
+        } else {
+            ik_geo::robot::three_parallel_two_intersecting(h, p)
+        };
+        IkGeoPeer {
+            robot,
+            zero_rotation_inverse: zero.rotation.inverse(),
+        }
+    }
+
+    /// IK-Geo's target for our tool pose: rotation `R_T R_Mᵀ` and the tool position.
+    pub fn target(
+        &self,
+        pose: &Isometry3<f64>,
+    ) -> (
+        ik_geo::nalgebra::Matrix3<f64>,
+        ik_geo::nalgebra::Vector3<f64>,
+    ) {
+        let rotation = (pose.rotation * self.zero_rotation_inverse).to_rotation_matrix();
+        let m = rotation.matrix();
+        let t = pose.translation.vector;
+        (
+            ik_geo::nalgebra::Matrix3::from_fn(|r, c| m[(r, c)]),
+            ik_geo::nalgebra::Vector3::new(t.x, t.y, t.z),
+        )
+    }
+
+    /// IK-Geo on a target from [`target`](Self::target): every solution it returns, with whether
+    /// it is a least-squares approximation.
+    pub fn solve(
+        &self,
+        target: &(
+            ik_geo::nalgebra::Matrix3<f64>,
+            ik_geo::nalgebra::Vector3<f64>,
+        ),
+    ) -> Vec<([f64; 6], bool)> {
+        use ik_geo::robot::IKSolver;
+        self.robot
+            .ik(target.0, target.1)
+            .into_iter()
+            .map(|(q, least_squares)| (std::array::from_fn(|i| q[i]), least_squares))
+            .collect()
+    }
+
+    /// IK-Geo's exact solutions (not least-squares) of our tool pose, each joint in (−π, π].
+    pub fn inverse(&self, pose: &Isometry3<f64>) -> Vec<[f64; 6]> {
+        self.solve(&self.target(pose))
+            .into_iter()
+            .filter(|(_, least_squares)| !least_squares)
+            .map(|(q, _)| q)
+            .collect()
+    }
+}

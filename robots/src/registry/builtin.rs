@@ -1,14 +1,13 @@
 //! [`Builtin`]: a generated `N`-joint robot adapted to [`Robot`].
 
-use dh_runtime::nalgebra::{Isometry3, Point3};
-use dh_runtime::{check, Chain, Description, InverseKinematics};
+use dh_runtime::ik::Plan;
+use dh_runtime::nalgebra::Isometry3;
+use dh_runtime::{check, Chain, Description, IkMode, InverseKinematics};
 
-use super::checks::WRIST_SINGULARITY;
-use super::geometry::wrist_centre_in_tool;
-use super::{ForwardCheck, InverseCheck, Robot, RobotError};
+use super::{Backends, ForwardCheck, InverseCheck, Robot, RobotError, WRIST_SINGULARITY};
 
 /// Checks that `q` has `dof` finite values.
-fn check_joints(q: &[f64], dof: usize) -> Result<(), RobotError> {
+pub(super) fn check_joints(q: &[f64], dof: usize) -> Result<(), RobotError> {
     if q.len() != dof {
         return Err(RobotError::WrongJointCount {
             expected: dof,
@@ -36,22 +35,32 @@ pub(super) struct Texts {
     pub(super) generated_source: &'static str,
 }
 
-/// A generated `wrist_centre(pose)`.
-type WristCentreFn = fn(&Isometry3<f64>) -> Point3<f64>;
-
-/// An `N`-joint robot with inverse kinematics, adapted to [`Robot`].
-pub(super) struct Builtin<const N: usize> {
+/// An `N`-joint robot `K` with inverse kinematics, adapted to [`Robot`].
+pub(super) struct Builtin<const N: usize, K> {
     pub(super) name: &'static str,
     pub(super) chain: Chain,
-    pub(super) kinematics: Box<dyn InverseKinematics<N> + Send + Sync>,
+    pub(super) kinematics: K,
     pub(super) frames: fn(&[f64; N]) -> Vec<Isometry3<f64>>,
-    pub(super) wrist_centre: Option<WristCentreFn>,
+    pub(super) plan: Option<Plan>,
+    pub(super) most_solutions: usize,
     pub(super) texts: Texts,
 }
 
-impl<const N: usize> Robot for Builtin<N> {
-    fn name(&self) -> &'static str {
+impl<const N: usize, K: InverseKinematics<N> + Send + Sync> Robot for Builtin<N, K> {
+    fn name(&self) -> &str {
         self.name
+    }
+
+    fn backends(&self) -> Backends {
+        Backends {
+            forward: "generated forward kinematics",
+            inverse: match self.chain.description().ik {
+                IkMode::Closed => "closed form (generated)",
+                IkMode::Numeric => "numeric solver (generated)",
+                IkMode::None => "none",
+            },
+            reference: "the numeric chain",
+        }
     }
 
     fn description(&self) -> &Description {
@@ -75,6 +84,19 @@ impl<const N: usize> Robot for Builtin<N> {
         Ok(solutions.iter().map(|q| q.to_vec()).collect())
     }
 
+    fn inverse_branches(&self, pose: &Isometry3<f64>) -> Result<Vec<Vec<f64>>, RobotError> {
+        let solutions = self.kinematics.inverse_branches(pose)?;
+        Ok(solutions.iter().map(|q| q.to_vec()).collect())
+    }
+
+    fn plan(&self) -> Option<&Plan> {
+        self.plan.as_ref()
+    }
+
+    fn most_solutions(&self) -> usize {
+        self.most_solutions
+    }
+
     fn inverse_nearest(
         &self,
         pose: &Isometry3<f64>,
@@ -92,35 +114,26 @@ impl<const N: usize> Robot for Builtin<N> {
         Ok(())
     }
 
-    fn wrist_centre(&self, pose: &Isometry3<f64>) -> Option<Point3<f64>> {
-        match self.wrist_centre {
-            Some(generated) => Some(generated(pose)),
-            None => Some(pose * wrist_centre_in_tool(self)?),
-        }
+    fn symbolic_text(&self) -> Option<&str> {
+        Some(self.texts.symbolic_text)
     }
 
-    fn symbolic_text(&self) -> &'static str {
-        self.texts.symbolic_text
+    fn symbolic_latex(&self) -> Option<&str> {
+        Some(self.texts.symbolic_latex)
     }
 
-    fn symbolic_latex(&self) -> &'static str {
-        self.texts.symbolic_latex
-    }
-
-    fn generated_source(&self) -> &'static str {
-        self.texts.generated_source
+    fn generated_source(&self) -> Option<&str> {
+        Some(self.texts.generated_source)
     }
 
     fn check_forward(&self, samples: usize, seed: u64) -> Result<ForwardCheck, RobotError> {
-        check::forward::<N, _>(self.kinematics.as_ref(), &self.chain, samples, seed)
-            .map(ForwardCheck::from)
+        check::forward::<N, _>(&self.kinematics, &self.chain, samples, seed)
             .map_err(RobotError::from)
     }
 
     fn check_inverse(&self, samples: usize, seed: u64) -> Result<InverseCheck, RobotError> {
         let keep = |q: &[f64; N]| N != 6 || q[4].sin().abs() >= WRIST_SINGULARITY;
-        check::inverse::<N, _>(self.kinematics.as_ref(), &self.chain, samples, seed, keep)
-            .map(InverseCheck::from)
+        check::inverse::<N, _>(&self.kinematics, &self.chain, samples, seed, keep)
             .map_err(RobotError::from)
     }
 }

@@ -1,15 +1,15 @@
-//! Shared by the `inverse_*` tests: loading robots, sampling joints, measuring poses, and a
-//! closed-form solver driven by the runtime (the same solver the macro emits, with the geometry
-//! computed at run time and forward kinematics from the numeric chain).
+//! Shared by the `inverse_*` tests: loading robots, sampling joints, measuring poses, and the
+//! closed-form plan interpreted at run time (`dh_runtime::ik::ClosedForm`: the plan the macro
+//! emits, built at run time, verified by the numeric chain).
 
 #![allow(dead_code)]
 
-use dh_runtime::ik::{analyse, isometry_parts, SphericalWristArm};
 use dh_runtime::nalgebra::Isometry3;
 use dh_runtime::rng::SplitMix64;
-use dh_runtime::{
-    Description, FixedChain, ForwardKinematics, IkError, InverseKinematics, Solutions,
-};
+use dh_runtime::{Description, InverseKinematics};
+
+/// The closed-form plan of a description, interpreted at run time.
+pub type RuntimeArm = dh_runtime::ik::ClosedForm;
 
 /// The description of `robots/<file>`.
 pub fn load(file: &str) -> Description {
@@ -17,45 +17,9 @@ pub fn load(file: &str) -> Description {
     Description::from_file(&path).unwrap_or_else(|e| panic!("{path}: {e}"))
 }
 
-/// The closed-form solver on the numeric chain of a description.
-pub struct RuntimeArm {
-    /// The solver's geometry.
-    pub arm: SphericalWristArm,
-    /// The reference chain (forward kinematics).
-    pub chain: FixedChain<6>,
-}
-
-impl RuntimeArm {
-    /// Analyses `description`; panics if it is outside the closed-form class.
-    pub fn new(description: &Description) -> Self {
-        RuntimeArm {
-            arm: analyse(description).unwrap_or_else(|e| panic!("{}: {e}", description.name)),
-            chain: FixedChain::from_description(description).expect("six joints"),
-        }
-    }
-}
-
-impl ForwardKinematics<6> for RuntimeArm {
-    fn forward(&self, q: &[f64; 6]) -> Isometry3<f64> {
-        self.chain.forward(q)
-    }
-}
-
-impl InverseKinematics<6> for RuntimeArm {
-    fn inverse(&self, pose: &Isometry3<f64>) -> Result<Solutions<6>, IkError> {
-        self.arm
-            .solve(pose, &[0.0; 6], |q| isometry_parts(&self.chain.forward(q)))
-    }
-
-    fn inverse_nearest(
-        &self,
-        pose: &Isometry3<f64>,
-        current: &[f64; 6],
-    ) -> Result<[f64; 6], IkError> {
-        self.arm.solve_nearest(pose, current, &[1.0; 6], |q| {
-            isometry_parts(&self.chain.forward(q))
-        })
-    }
+/// The run-time plan of `description`; panics if it has no closed form.
+pub fn runtime(description: &Description) -> RuntimeArm {
+    RuntimeArm::new(description).unwrap_or_else(|e| panic!("{}: {e}", description.name))
 }
 
 /// Uniform joint values within the limits (every robot used here has limits on every joint).
@@ -136,7 +100,7 @@ pub fn round_trip<K: InverseKinematics<6>>(
         );
         report.worst_source = report.worst_source.max(closest);
         report.most_solutions = report.most_solutions.max(solutions.len());
-        for q in &solutions {
+        for q in solutions.iter() {
             let (position, angle) = pose_error(&robot.forward(q), &pose);
             assert!(
                 position <= 1e-12 && angle <= 1e-12,

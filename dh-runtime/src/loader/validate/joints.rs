@@ -59,6 +59,7 @@ impl Validator {
         let mut names: Vec<(String, usize, Mark)> = Vec::new();
         for (index, item) in items.iter().enumerate() {
             let row = index + 1;
+            self.rows.push(item.mark());
             if let Some(joint) = self.joint(item, row) {
                 let name_mark = name_mark(item).unwrap_or_else(|| item.mark());
                 if let Some((_, first_row, first_mark)) =

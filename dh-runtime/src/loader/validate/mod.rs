@@ -39,6 +39,10 @@ const SYNONYMS: [(&str, &str); 12] = [
     ("max_velocity", "velocity"),
 ];
 
+/// The largest magnitude a value may have (metres, radians, per second): far beyond any arm, and
+/// small enough that forward kinematics of 64 joints at finite joint values stays finite.
+pub const MAX_MAGNITUDE: f64 = 1e6;
+
 /// What a value means, which decides the units it may use and how the message describes it.
 #[derive(Debug, Clone, Copy, PartialEq)]
 enum Quantity {
@@ -133,6 +137,10 @@ fn at_variable(
 #[derive(Default)]
 pub(crate) struct Validator {
     pub diagnostics: Vec<Diagnostic>,
+    /// Where each joint's row starts, in order.
+    pub rows: Vec<Mark>,
+    /// Where the `ik` value is written, if it is.
+    pub ik: Option<Mark>,
     /// How many values were rejected for holding a joint variable, so that a row whose variable
     /// is in the wrong field is not also told that it has none.
     misplaced_variables: usize,
@@ -191,6 +199,7 @@ impl Validator {
             ),
             None => Some(Convention::default()),
         };
+        self.ik = ik.map(|entry| entry.value.mark());
         let ik = match ik {
             Some(entry) => self.choice(
                 &entry.value,
@@ -270,7 +279,7 @@ impl Validator {
                             text.eq_ignore_ascii_case(word) && allowed.contains(key)
                         })
                         .map(|(_, key)| *key);
-                    let label = match synonym.or_else(|| closest(text, &allowed)) {
+                    let label = match synonym.or_else(|| closest(text, &allowed).copied()) {
                         Some(suggestion) => {
                             suggested.push(suggestion);
                             format!("did you mean `{suggestion}`?")
@@ -453,6 +462,24 @@ impl Validator {
                 return None;
             }
         };
+        let largest = value
+            .constant
+            .abs()
+            .max(value.variable.map_or(0.0, |v| v.coefficient.abs()));
+        if largest > MAX_MAGNITUDE {
+            self.push(
+                located(
+                    node,
+                    key,
+                    format!("{}, found {}", quantity.expected(), quoted(text)),
+                )
+                .with_label(format!(
+                    "{largest:e} is beyond any arm: values here are at most {MAX_MAGNITUDE:e} \
+                     in size (metres, radians, per second)"
+                )),
+            );
+            return None;
+        }
         if value.uses_deg && quantity.is_length() {
             self.push(
                 located(

@@ -4,7 +4,7 @@ use std::process::ExitCode;
 
 use dh_runtime::IkMode;
 use indicatif::{ProgressBar, ProgressStyle};
-use robots::registry::{self, ForwardCheck, InverseCheck, Robot};
+use robots::registry::{ForwardCheck, InverseCheck, Robot};
 use serde_json::{json, Value};
 
 use crate::error::CliError;
@@ -14,9 +14,7 @@ use crate::output::{self, outln};
 const BATCH: usize = 500;
 
 /// Runs the forward and inverse checks of `robot` over `samples` random joint vectors.
-pub fn run(robot: &str, samples: usize, seed: u64, json: bool) -> Result<ExitCode, CliError> {
-    let robot = registry::find(robot)?;
-    let robot = robot.as_ref();
+pub fn run(robot: &dyn Robot, samples: usize, seed: u64, json: bool) -> Result<ExitCode, CliError> {
     if samples == 0 {
         return Err(CliError::Usage("--samples must be at least 1".into()));
     }
@@ -64,12 +62,24 @@ pub fn run(robot: &str, samples: usize, seed: u64, json: bool) -> Result<ExitCod
 }
 
 fn print_text(robot: &dyn Robot, forward: Option<&ForwardCheck>, inverse: Option<&InverseCheck>) {
-    outln!(
-        "{} ({}): generated forward kinematics and {} inverse kinematics against the numeric chain",
-        robot.description().name,
-        robot.name(),
-        ik_kind(robot)
-    );
+    let backends = robot.backends();
+    if robot.generated_source().is_some() {
+        outln!(
+            "{} ({}): generated forward kinematics and {} inverse kinematics against the numeric chain",
+            robot.description().name,
+            robot.name(),
+            ik_kind(robot)
+        );
+    } else {
+        outln!(
+            "{} ({}): FK: {}, against {}; IK: {}",
+            robot.description().name,
+            robot.name(),
+            backends.forward,
+            backends.reference,
+            backends.inverse
+        );
+    }
     if let Some(f) = forward {
         outln!(
             "forward: {} samples, worst error {} m, {} rad",
@@ -126,13 +136,14 @@ fn problem(
     inverse: Option<&InverseCheck>,
 ) -> Option<&'static str> {
     if forward.is_some_and(|f| f.worst_position.max(f.worst_orientation) > TOLERANCE) {
-        return Some("forward kinematics differ from the numeric chain (see above)");
+        return Some("forward kinematics differ from the reference (see above)");
     }
     let i = inverse?;
     if i.worst_position.max(i.worst_orientation) > TOLERANCE || i.outside_limits > 0 {
         return Some("some IK solutions do not reproduce their pose or break a limit (see above)");
     }
-    let closed = robot.description().ik == IkMode::Closed;
+    // Only generated closed-form IK promises every solution.
+    let closed = robot.description().ik == IkMode::Closed && robot.generated_source().is_some();
     (closed && (i.misses > 0 || i.errors > 0 || i.nearest_misses > 0))
         .then_some("closed-form IK missed solutions of reachable poses (see above)")
 }
@@ -162,11 +173,16 @@ fn report_json(
     json!({
         "robot": robot.name(),
         "ik": ik_kind(robot),
+        "backends": {
+            "forward": robot.backends().forward,
+            "inverse": robot.backends().inverse,
+            "reference": robot.backends().reference,
+        },
         "forward": forward.map(|f| json!({
             "samples": f.samples,
             "worst_position": f.worst_position,
             "worst_orientation": f.worst_orientation,
-            "worst_q": f.worst_q,
+            "worst_q": &*f.worst_q,
         })),
         "inverse": inverse.map(|i| json!({
             "samples": i.samples,
@@ -179,7 +195,7 @@ fn report_json(
             "outside_limits": i.outside_limits,
             "worst_position": i.worst_position,
             "worst_orientation": i.worst_orientation,
-            "first_miss": i.first_miss,
+            "first_miss": i.first_miss.as_deref(),
             "first_error": i.first_error.as_ref().map(|e| e.to_string()),
         })),
     })

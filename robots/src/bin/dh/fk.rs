@@ -2,16 +2,20 @@
 
 use std::process::ExitCode;
 
-use robots::registry;
+use robots::registry::Robot;
 use serde_json::json;
 
 use crate::error::CliError;
 use crate::output::{self, out, outln, AngleUnit};
 
 /// Prints the tool pose of `robot` at `q` (revolute values in `unit`).
-pub fn run(robot: &str, q: &[f64], unit: AngleUnit, json: bool) -> Result<ExitCode, CliError> {
-    let robot = registry::find(robot)?;
-    let q = output::joints_from_unit(robot.as_ref(), q, unit);
+pub fn run(
+    robot: &dyn Robot,
+    q: &[f64],
+    unit: AngleUnit,
+    json: bool,
+) -> Result<ExitCode, CliError> {
+    let q = output::joints_from_unit(robot, q, unit);
     let pose = robot.forward(&q)?;
     for (i, (joint, &v)) in robot.description().joints.iter().zip(&q).enumerate() {
         if let Some(l) = joint.limits.filter(|l| !l.contains(v, 0.0)) {
@@ -29,6 +33,7 @@ pub fn run(robot: &str, q: &[f64], unit: AngleUnit, json: bool) -> Result<ExitCo
             "robot": robot.name(),
             "joints": q,
             "pose": output::pose_json(&pose),
+            "forward": robot.backends().forward,
         }));
     } else {
         outln!(
@@ -36,6 +41,9 @@ pub fn run(robot: &str, q: &[f64], unit: AngleUnit, json: bool) -> Result<ExitCo
             robot.description().name,
             robot.name()
         );
+        if robot.generated_source().is_none() {
+            outln!("FK: {}", robot.backends().forward);
+        }
         out!("{}", output::pose_text(&pose, unit));
     }
     Ok(ExitCode::SUCCESS)

@@ -43,6 +43,15 @@ impl PoseRequest {
     }
 }
 
+/// Which solutions to list.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Which {
+    /// Every solution within the limits, 2π-equivalents included.
+    Every,
+    /// One per configuration branch, each joint nearest 0 within its limits.
+    Branches,
+}
+
 /// One solution with what is printed about it.
 struct Row {
     q: Vec<f64>,
@@ -64,17 +73,19 @@ fn row(robot: &dyn Robot, q: Vec<f64>, pose: &Isometry3<f64>) -> Result<Row, Cli
 
 /// Prints every solution of the requested pose, and the one nearest to `nearest` if given.
 pub fn run(
-    robot: &str,
+    robot: &dyn Robot,
     request: &PoseRequest,
     nearest: Option<&[f64]>,
+    which: Which,
     unit: AngleUnit,
     json: bool,
 ) -> Result<ExitCode, CliError> {
-    let robot = registry::find(robot)?;
-    let robot = robot.as_ref();
     let pose = request.pose(unit)?;
-    let rows = robot
-        .inverse(&pose)?
+    let solutions = match which {
+        Which::Every => robot.inverse(&pose)?,
+        Which::Branches => robot.inverse_branches(&pose)?,
+    };
+    let rows = solutions
         .into_iter()
         .map(|q| row(robot, q, &pose))
         .collect::<Result<Vec<_>, _>>()?;
@@ -104,6 +115,13 @@ fn print_table(robot: &dyn Robot, rows: &[Row], nearest: Option<&Row>, unit: Ang
         if rows.len() == 1 { "" } else { "s" },
         unit.label()
     );
+    outln!("IK: {}", robot.backends().inverse);
+    if let Some(reason) = robot.ik_fallback() {
+        outln!("(the file asks for `ik: closed`, but {reason})");
+    }
+    if let Some(plan) = robot.plan() {
+        outln!("closed form: {}", plan.family_name());
+    }
     let mut header = format!("{:>3}", "#");
     for name in robot.joint_names() {
         header.push_str(&format!(" {name:>10}"));
@@ -161,6 +179,7 @@ fn row_json(r: &Row) -> Value {
 fn print_json(robot: &dyn Robot, rows: &[Row], nearest: Option<&Row>) {
     output::print_json(&json!({
         "robot": robot.name(),
+        "ik": robot.backends().inverse,
         "solutions": rows.iter().map(row_json).collect::<Vec<_>>(),
         "nearest": nearest.map(row_json),
     }));

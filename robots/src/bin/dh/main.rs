@@ -1,18 +1,20 @@
-//! `dh`: the command-line tool over the built-in robots — forward and inverse kinematics, a pose-file
-//! IK service, the generated code, checks against the numeric chain, and the KR210 pick-and-place demo.
+//! `dh`: the command-line tool over the built-in robots and any description file (`--file`) — forward
+//! and inverse kinematics, a pose-file IK service, the generated code, checks against the numeric
+//! chain, URDF import, and the KR210 pick-and-place demo.
 
 mod check;
 mod demo;
 mod error;
 mod fk;
 mod ik;
+mod import;
 mod list;
 mod output;
 mod plot;
 mod poses;
+mod robot_arg;
 mod show;
 mod solve;
-mod trajectory;
 
 use std::path::PathBuf;
 use std::process::ExitCode;
@@ -20,12 +22,13 @@ use std::process::ExitCode;
 use clap::{Parser, Subcommand};
 
 use error::CliError;
+use robot_arg::FileArgs;
 
 #[derive(Parser)]
 #[command(
     name = "dh",
     version,
-    about = "Kinematics of the built-in robot arms, generated at compile time from their DH tables"
+    about = "Kinematics of robot arms: the built-in ones, generated at compile time from their DH tables, or any description file given with --file"
 )]
 struct Cli {
     #[command(subcommand)]
@@ -36,18 +39,32 @@ struct Cli {
 enum Command {
     /// List the built-in robots.
     Robots,
-    /// The KR210 pick-and-place run: solve a planner's trajectory pose by pose, measure, and plot it.
+    /// The KR210 pick and place: solve a planner's trajectory pose by pose, measure, and plot it;
+    /// with --runs, the simulator's whole task many times over the shelf's nine slots.
     Demo {
-        /// Where to write trajectory.csv, joints.svg and arm.svg.
+        /// Where to write the CSV files and the pictures (trajectory.csv, joints.svg and arm.svg
+        /// for one run; runs.csv and runs.svg with --runs).
         #[arg(long, default_value = "dh-demo")]
         out: PathBuf,
+        /// Run the whole task N times, a random shelf slot each run (every slot once N ≥ 9).
+        #[arg(long, value_name = "N")]
+        runs: Option<usize>,
+        /// The seed of the slot schedule of --runs.
+        #[arg(long, default_value_t = 1)]
+        seed: u64,
+        /// Print the summary of --runs as one JSON object.
+        #[arg(long)]
+        json: bool,
     },
     /// Forward kinematics: joint values to the tool pose.
     Fk {
-        /// A built-in robot (`dh robots` lists them).
-        robot: String,
+        /// A built-in robot (`dh robots` lists them); leave it out with --file.
+        #[arg(allow_negative_numbers = true)]
+        robot: Option<String>,
+        #[command(flatten)]
+        file: FileArgs,
         /// One value per joint: radians (or degrees with --deg) for revolute joints, metres for prismatic.
-        #[arg(required = true, allow_negative_numbers = true, value_name = "Q")]
+        #[arg(allow_negative_numbers = true, value_name = "Q")]
         q: Vec<f64>,
         /// Read revolute joint values in degrees.
         #[arg(long)]
@@ -58,8 +75,11 @@ enum Command {
     },
     /// Inverse kinematics: every solution of one tool pose, with its branch and FK error.
     Ik {
-        /// A built-in robot (`dh robots` lists them).
-        robot: String,
+        /// A built-in robot (`dh robots` lists them); leave it out with --file.
+        #[arg(allow_negative_numbers = true)]
+        robot: Option<String>,
+        #[command(flatten)]
+        file: FileArgs,
         /// The pose as position and quaternion, in ROS order.
         #[arg(
             long,
@@ -84,16 +104,23 @@ enum Command {
         /// Angles (roll, pitch, yaw, --nearest, the printed solutions) in degrees.
         #[arg(long)]
         deg: bool,
+        /// One solution per configuration branch (each joint nearest 0 within its limits) instead
+        /// of every 2π-equivalent.
+        #[arg(long)]
+        branches: bool,
         /// Print JSON instead of text.
         #[arg(long)]
         json: bool,
     },
     /// The IK-service job over a file of poses (x, y, z, qx, qy, qz, qw per line; header optional).
     Solve {
-        /// A built-in robot (`dh robots` lists them).
-        robot: String,
+        /// A built-in robot (`dh robots` lists them); leave it out with --file.
+        #[arg(allow_negative_numbers = true)]
+        robot: Option<String>,
+        #[command(flatten)]
+        file: FileArgs,
         /// The pose file (CSV).
-        poses: PathBuf,
+        poses: Option<PathBuf>,
         /// Write the joints here (CSV) instead of to standard output.
         #[arg(long, value_name = "JOINTS.csv")]
         out: Option<PathBuf>,
@@ -104,16 +131,42 @@ enum Command {
     },
     /// The DH table and the simplified transforms, or the generated Rust.
     Show {
-        /// A built-in robot (`dh robots` lists them).
-        robot: String,
+        /// A built-in robot (`dh robots` lists them); leave it out with --file.
+        #[arg(allow_negative_numbers = true)]
+        robot: Option<String>,
+        #[command(flatten)]
+        file: FileArgs,
         /// What to print.
         #[arg(long, value_enum, default_value_t = show::Format::Text)]
         format: show::Format,
     },
+    /// Import a chain of a URDF as a commented YAML description, checked against the URDF.
+    Import {
+        /// The URDF file (xacro expanded).
+        urdf: PathBuf,
+        /// The chain's base link (default: the root link).
+        #[arg(long, value_name = "LINK")]
+        base: Option<String>,
+        /// The chain's tip link (default: the only leaf below the base).
+        #[arg(long, value_name = "LINK")]
+        tip: Option<String>,
+        /// The DH convention of the table.
+        #[arg(long, value_enum, default_value_t = import::ConventionArg::Modified)]
+        convention: import::ConventionArg,
+        /// The description's name (default: the URDF's robot name).
+        #[arg(long)]
+        name: Option<String>,
+        /// Write the YAML here instead of to standard output (the check then goes to standard output).
+        #[arg(short = 'o', long = "output", value_name = "ROBOT.yaml")]
+        output: Option<PathBuf>,
+    },
     /// Hold the robot's kinematics against the numeric chain: FK error and IK round trips.
     Check {
-        /// A built-in robot (`dh robots` lists them).
-        robot: String,
+        /// A built-in robot (`dh robots` lists them); leave it out with --file.
+        #[arg(allow_negative_numbers = true)]
+        robot: Option<String>,
+        #[command(flatten)]
+        file: FileArgs,
         /// Random joint vectors within limits.
         #[arg(long, default_value_t = 10_000)]
         samples: usize,
@@ -140,19 +193,48 @@ fn main() -> ExitCode {
 fn run(command: Command) -> Result<ExitCode, CliError> {
     match command {
         Command::Robots => list::run(),
-        Command::Demo { out } => demo::run(&out),
+        Command::Demo {
+            out,
+            runs,
+            seed,
+            json,
+        } => demo::run(&demo::Options {
+            out: &out,
+            runs,
+            seed,
+            json,
+        }),
         Command::Fk {
             robot,
+            file,
             q,
             deg,
             json,
-        } => fk::run(&robot, &q, angle_unit(deg), json),
+        } => {
+            let (robot, first) = robot_arg::first_positional(robot, &file);
+            let mut values = Vec::with_capacity(q.len() + 1);
+            if let Some(word) = first {
+                values.push(word.parse::<f64>().map_err(|_| {
+                    CliError::Usage(format!(
+                        "with --file, give no robot name: `{word}` is not a joint value"
+                    ))
+                })?);
+            }
+            values.extend(q);
+            if values.is_empty() {
+                return Err(CliError::Usage("give one joint value per joint".into()));
+            }
+            let robot = robot_arg::select(robot.as_deref(), &file)?;
+            fk::run(robot.as_ref(), &values, angle_unit(deg), json)
+        }
         Command::Ik {
             robot,
+            file,
             pose,
             rpy,
             nearest,
             deg,
+            branches,
             json,
         } => {
             let request = match (pose, rpy) {
@@ -160,21 +242,73 @@ fn run(command: Command) -> Result<ExitCode, CliError> {
                 (None, Some(r)) => ik::PoseRequest::Rpy(r),
                 (None, None) => return Err(CliError::Usage("give --pose or --rpy".into())),
             };
-            ik::run(&robot, &request, nearest.as_deref(), angle_unit(deg), json)
+            let robot = robot_arg::select(robot.as_deref(), &file)?;
+            let which = if branches {
+                ik::Which::Branches
+            } else {
+                ik::Which::Every
+            };
+            ik::run(
+                robot.as_ref(),
+                &request,
+                nearest.as_deref(),
+                which,
+                angle_unit(deg),
+                json,
+            )
         }
         Command::Solve {
             robot,
+            file,
             poses,
             out,
             start,
-        } => solve::run(&robot, &poses, out.as_deref(), start.as_deref()),
-        Command::Show { robot, format } => show::run(&robot, format),
+        } => {
+            let (robot, first) = robot_arg::first_positional(robot, &file);
+            let poses = match (first, poses) {
+                (Some(first), None) => PathBuf::from(first),
+                (None, Some(poses)) => poses,
+                _ => {
+                    return Err(CliError::Usage(
+                        "give the robot (or --file) and one pose file".into(),
+                    ))
+                }
+            };
+            let robot = robot_arg::select(robot.as_deref(), &file)?;
+            solve::run(robot.as_ref(), &poses, out.as_deref(), start.as_deref())
+        }
+        Command::Show {
+            robot,
+            file,
+            format,
+        } => show::run(robot_arg::select(robot.as_deref(), &file)?.as_ref(), format),
+        Command::Import {
+            urdf,
+            base,
+            tip,
+            convention,
+            name,
+            output,
+        } => import::run(import::Request {
+            urdf: &urdf,
+            base,
+            tip,
+            convention,
+            name,
+            out: output.as_deref(),
+        }),
         Command::Check {
             robot,
+            file,
             samples,
             seed,
             json,
-        } => check::run(&robot, samples, seed, json),
+        } => check::run(
+            robot_arg::select(robot.as_deref(), &file)?.as_ref(),
+            samples,
+            seed,
+            json,
+        ),
     }
 }
 

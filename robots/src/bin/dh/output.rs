@@ -151,6 +151,34 @@ pub fn csv_number(v: f64) -> String {
     }
 }
 
+/// A CSV table written to memory by the `csv` crate, which quotes and escapes fields as needed (a
+/// message with a comma or a quote stays one field).
+pub struct CsvTable(csv::Writer<Vec<u8>>);
+
+impl CsvTable {
+    /// An empty table.
+    pub fn new() -> Self {
+        CsvTable(csv::Writer::from_writer(Vec::new()))
+    }
+
+    /// Appends one row; every row must have as many fields as the first.
+    pub fn row<I>(&mut self, fields: I)
+    where
+        I: IntoIterator,
+        I::Item: AsRef<[u8]>,
+    {
+        self.0
+            .write_record(fields)
+            .expect("rows of one width, written to memory");
+    }
+
+    /// The table as text.
+    pub fn into_string(self) -> String {
+        let bytes = self.0.into_inner().expect("writing to memory cannot fail");
+        String::from_utf8(bytes).expect("every field was a string")
+    }
+}
+
 /// Writes to standard output; when the reader has gone (`dh show kr210 --format rust | head`) the
 /// program ends quietly with success, as a tool killed by SIGPIPE would, instead of panicking the
 /// way `print!` does.

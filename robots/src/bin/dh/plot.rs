@@ -297,3 +297,140 @@ fn square_ranges(points: &[(f64, f64)]) -> (std::ops::Range<f64>, std::ops::Rang
     };
     (around(lo.0, hi.0), around(lo.1, hi.1))
 }
+
+/// One shelf slot of `runs.svg`: where it is and how its runs went.
+pub struct SlotCell {
+    /// 1-based slot number.
+    pub slot: usize,
+    /// The target position, metres.
+    pub position: [f64; 3],
+    /// Runs that went to this slot.
+    pub runs: usize,
+    /// IK failures over those runs (all strategies).
+    pub failures: usize,
+    /// Worst end-effector position error over those runs, metres.
+    pub worst_position: f64,
+}
+
+/// Draws `runs.svg`: the shelf as seen by the robot, one cell per slot with its runs, failures and
+/// worst end-effector error (green without failures, red with); and beside it the worst
+/// end-effector position error of every run for each strategy, on a log scale.
+pub fn runs_svg(
+    path: &Path,
+    cells: &[SlotCell],
+    per_run: &[(&str, Vec<f64>)],
+) -> Result<(), CliError> {
+    let fail = plot_error(path);
+    let root = SVGBackend::new(path, (1200, 520)).into_drawing_area();
+    root.fill(&WHITE).map_err(|e| fail(&e))?;
+    let (shelf, errors) = root.split_horizontally(520);
+
+    // The shelf from the robot's side: +y (the robot's left) on the left.
+    let mut chart = ChartBuilder::on(&shelf)
+        .caption(
+            "shelf slots: runs, IK failures, worst error",
+            ("sans-serif", 16),
+        )
+        .margin(12)
+        .x_label_area_size(36)
+        .y_label_area_size(48)
+        .build_cartesian_2d(-1.35..1.35, 0.5..2.85)
+        .map_err(|e| fail(&e))?;
+    chart
+        .configure_mesh()
+        .x_desc("−y (m), the robot's left on the left")
+        .y_desc("z (m)")
+        .light_line_style(WHITE.mix(0.0))
+        .draw()
+        .map_err(|e| fail(&e))?;
+    for cell in cells {
+        let (x, z) = (-cell.position[1], cell.position[2]);
+        let fill = if cell.runs == 0 {
+            RGBColor(220, 220, 220)
+        } else if cell.failures == 0 {
+            RGBColor(200, 235, 200)
+        } else {
+            RGBColor(245, 190, 190)
+        };
+        chart
+            .draw_series([Rectangle::new(
+                [(x - 0.42, z - 0.36), (x + 0.42, z + 0.36)],
+                fill.filled(),
+            )])
+            .map_err(|e| fail(&e))?;
+        let worst = if cell.runs == 0 {
+            "-".to_string()
+        } else {
+            format!("{:.1e} m", cell.worst_position)
+        };
+        let lines = [
+            format!("slot {}", cell.slot),
+            format!("{} runs, {} failed", cell.runs, cell.failures),
+            worst,
+        ];
+        for (k, line) in lines.iter().enumerate() {
+            chart
+                .draw_series([Text::new(
+                    line.clone(),
+                    (x - 0.38, z + 0.25 - 0.18 * k as f64),
+                    ("sans-serif", 14).into_font(),
+                )])
+                .map_err(|e| fail(&e))?;
+        }
+    }
+
+    let runs = per_run.first().map_or(0, |(_, v)| v.len()).max(1);
+    let smallest = per_run
+        .iter()
+        .flat_map(|(_, v)| v.iter().copied())
+        .filter(|e| *e > 0.0)
+        .fold(1e-15, f64::min);
+    let largest = per_run
+        .iter()
+        .flat_map(|(_, v)| v.iter().copied())
+        .fold(1e-12, f64::max);
+    let mut chart = ChartBuilder::on(&errors)
+        .caption(
+            "worst end-effector position error of each run",
+            ("sans-serif", 16),
+        )
+        .margin(12)
+        .x_label_area_size(36)
+        .y_label_area_size(64)
+        .build_cartesian_2d(
+            0.5..runs as f64 + 0.5,
+            (smallest * 0.5..largest * 2.0).log_scale(),
+        )
+        .map_err(|e| fail(&e))?;
+    chart
+        .configure_mesh()
+        .x_desc("run")
+        .y_desc("error (m)")
+        .x_label_formatter(&|v| format!("{v:.0}"))
+        .y_label_formatter(&|v| format!("{v:.0e}"))
+        .light_line_style(WHITE.mix(0.0))
+        .draw()
+        .map_err(|e| fail(&e))?;
+    for (i, (name, worst)) in per_run.iter().enumerate() {
+        let style = colour(i).filled();
+        chart
+            .draw_series(
+                worst
+                    .iter()
+                    .enumerate()
+                    .map(|(r, e)| Circle::new(((r + 1) as f64, e.max(smallest * 0.5)), 3, style)),
+            )
+            .map_err(|e| fail(&e))?
+            .label(name.to_string())
+            .legend(move |(x, y)| Circle::new((x + 8, y), 3, style));
+    }
+    chart
+        .configure_series_labels()
+        .position(SeriesLabelPosition::UpperRight)
+        .background_style(WHITE.mix(0.85))
+        .border_style(BLACK.mix(0.5))
+        .draw()
+        .map_err(|e| fail(&e))?;
+    root.present().map_err(|e| fail(&e))?;
+    Ok(())
+}

@@ -5,8 +5,9 @@ use std::f64::consts::PI;
 use std::process::ExitCode;
 
 use clap::ValueEnum;
+use dh_runtime::nalgebra::Isometry3;
 use dh_runtime::{Convention, Description, Elementary, Joint, JointKind};
-use robots::registry;
+use robots::registry::Robot;
 
 use crate::error::CliError;
 use crate::output::{out, outln};
@@ -25,22 +26,74 @@ pub enum Format {
 }
 
 /// Prints `robot` in `format`.
-pub fn run(robot: &str, format: Format) -> Result<ExitCode, CliError> {
-    let robot = registry::find(robot)?;
-    let robot = robot.as_ref();
-    match format {
-        Format::Text => {
+pub fn run(robot: &dyn Robot, format: Format) -> Result<ExitCode, CliError> {
+    match (format, robot.symbolic_text()) {
+        (Format::Text, Some(symbolic)) => {
             out!("{}", text_table(robot.description()));
-            outln!("\n{}", robot.symbolic_text().trim_end());
+            outln!("\n{}", symbolic.trim_end());
         }
-        Format::Markdown => {
+        (Format::Markdown, Some(symbolic)) => {
             out!("{}", markdown_table(robot.description()));
-            outln!("\n```text\n{}\n```", robot.symbolic_text().trim_end());
+            outln!("\n```text\n{}\n```", symbolic.trim_end());
         }
-        Format::Latex => outln!("{}", robot.symbolic_latex().trim_end()),
-        Format::Rust => outln!("{}", robot.generated_source().trim_end()),
+        (Format::Text, None) => {
+            out!("{}", text_table(robot.description()));
+            out!("\n{}", numeric_transforms(robot)?);
+        }
+        (Format::Markdown, None) => {
+            out!("{}", markdown_table(robot.description()));
+            outln!("\n```text\n{}```", numeric_transforms(robot)?);
+        }
+        (Format::Latex, _) | (Format::Rust, _) => {
+            let text = match format {
+                Format::Latex => robot.symbolic_latex(),
+                _ => robot.generated_source(),
+            };
+            match text {
+                Some(text) => outln!("{}", text.trim_end()),
+                None => {
+                    return Err(CliError::Usage(format!(
+                        "`{}` is a description given at run time: the symbolic transforms and the \
+                         generated code come from the derive (`#[dh(file = \"...\")]`); \
+                         `--format text` shows its table and its transforms at q = 0",
+                        robot.name()
+                    )))
+                }
+            }
+        }
     }
     Ok(ExitCode::SUCCESS)
+}
+
+/// Without generated code (a description given at run time) the symbolic engine, which lives in the
+/// derive, is not there: the base and tool transforms and each link's transform at q = 0, numerically.
+fn numeric_transforms(robot: &dyn Robot) -> Result<String, CliError> {
+    let chain = robot.chain();
+    let mut text = String::from(
+        "(a description given at run time: the symbolic transforms come from the derive; these are \
+         the numeric transforms at q = 0)\n\n",
+    );
+    let mut write = |label: String, pose: &Isometry3<f64>| {
+        text.push_str(&format!("{label} =\n"));
+        let m = pose.to_homogeneous();
+        for r in 0..4 {
+            let row: Vec<String> = (0..4)
+                .map(|c| format!("{:>10.6}", crate::output::clean(m[(r, c)])))
+                .collect();
+            text.push_str(&format!("  [{}]\n", row.join(", ")));
+        }
+        text.push('\n');
+    };
+    write("base".into(), chain.base());
+    for i in 0..robot.dof() {
+        if let Some(link) = chain.link_transform(i, 0.0) {
+            write(format!("T_{}_{}(0)", i, i + 1), &link);
+        }
+    }
+    write("tool".into(), chain.tool());
+    let end = robot.forward(&vec![0.0; robot.dof()])?;
+    write("T_0_tool(0), base to tool".into(), &end);
+    Ok(text)
 }
 
 /// The column titles of the DH table in `convention`.

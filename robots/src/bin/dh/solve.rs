@@ -1,14 +1,13 @@
 //! `dh solve ROBOT POSES.csv`: the IK-service job over a file, pose after pose, each solution the one
 //! nearest to the previous.
 
-use std::fmt::Write as _;
 use std::path::Path;
 use std::process::ExitCode;
 use std::time::Instant;
 
 use dh_runtime::pose::from_position_quaternion;
 use indicatif::{ProgressBar, ProgressStyle};
-use robots::registry;
+use robots::registry::Robot;
 
 use crate::error::CliError;
 use crate::output::{self, out};
@@ -23,12 +22,11 @@ const PROGRESS_THRESHOLD: usize = 1_000;
 /// Malformed and unsolvable lines are reported on standard error with their line number, and the
 /// run goes on; the exit code is non-zero if any line failed.
 pub fn run(
-    robot: &str,
+    robot: &dyn Robot,
     poses: &Path,
     out: Option<&Path>,
     start: Option<&[f64]>,
 ) -> Result<ExitCode, CliError> {
-    let robot = registry::find(robot)?;
     let mut current = vec![0.0; robot.dof()];
     if let Some(start) = start {
         // The registry checks the length and finiteness; forward kinematics is the cheapest call.
@@ -49,12 +47,12 @@ pub fn run(
         ProgressBar::hidden()
     };
 
-    let mut csv = String::from("line");
-    for name in robot.joint_names() {
-        csv.push(',');
-        csv.push_str(name);
-    }
-    csv.push_str(",error\n");
+    let mut table = output::CsvTable::new();
+    let header = ["line"]
+        .into_iter()
+        .chain(robot.joint_names())
+        .chain(["error"]);
+    table.row(header);
 
     let mut solution = vec![0.0; robot.dof()];
     let (mut solved, mut failed) = (0usize, 0usize);
@@ -77,28 +75,28 @@ pub fn run(
                 let reached = robot.forward(&solution).map_err(|e| e.to_string())?;
                 Ok(dh_runtime::pose::pose_error(&reached, &pose))
             });
-        let _ = write!(csv, "{number}");
+        let mut row = vec![number.to_string()];
         match result {
             Ok((position, orientation)) => {
                 solved += 1;
                 worst_position = worst_position.max(position);
                 worst_orientation = worst_orientation.max(orientation);
                 current.copy_from_slice(&solution);
-                for v in &solution {
-                    let _ = write!(csv, ",{}", output::csv_number(*v));
-                }
-                csv.push_str(",\n");
+                row.extend(solution.iter().map(|v| output::csv_number(*v)));
+                row.push(String::new());
             }
             Err(message) => {
                 failed += 1;
                 bar.suspend(|| eprintln!("{}:{number}: {message}", poses.display()));
-                csv.push_str(&",".repeat(robot.dof()));
-                let _ = writeln!(csv, ",\"{}\"", message.replace('"', "'"));
+                row.extend(std::iter::repeat_n(String::new(), robot.dof()));
+                row.push(message);
             }
         }
+        table.row(&row);
     }
     bar.finish_and_clear();
 
+    let csv = table.into_string();
     match out {
         Some(path) => std::fs::write(path, &csv).map_err(|e| CliError::io(path, e))?,
         None => out!("{csv}"),

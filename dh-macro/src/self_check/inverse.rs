@@ -1,0 +1,153 @@
+//! The compile-time IK self-check: the plan's interpreter (the very function the generated code
+//! calls on its `const` plan) run at sample joint vectors spread over the branches, with the
+//! numeric DH chain as its forward kinematics. Each sample must be among the solutions of its
+//! pose, and every solution must reproduce the pose; a mismatch is a compile error naming the
+//! plan's step that lost the sample.
+//!
+//! What this covers: the plan (its family, every folded constant, the steps' branch enumeration
+//! and limits handling) and the interpreter. What it does not: the generated verification
+//! function (`forward_parts_sin_cos`, covered by the FK self-check) and the emitted literal of the
+//! plan, which is compared with a plan built at run time by the tests
+//! (`tests/tests/inverse_emitted_matches_runtime.rs`).
+
+use dh_runtime::ik::plan::{Mode, Plan, MAX_SOLUTIONS};
+use dh_runtime::pose::pose_error;
+use dh_runtime::rng::SplitMix64;
+use dh_runtime::{Description, FixedChain, ForwardKinematics, Solutions};
+
+/// Joint vectors checked.
+pub const SAMPLES: usize = 8;
+
+/// How far (radians, metres) a returned solution may be from the sample, and a solution's pose
+/// from the sample's: far above rounding, far below any real mistake.
+const TOLERANCE: f64 = 1e-9;
+
+/// Checks `plan` against the numeric chain of `description`.
+pub fn run(description: &Description, plan: &Plan) -> Result<(), String> {
+    let chain = FixedChain::<6>::from_description(description).map_err(|e| e.to_string())?;
+    let verify = |_: &[(f64, f64); 6], q: &[f64; 6]| {
+        let pose = chain.forward(q);
+        (
+            pose.rotation.to_rotation_matrix().into_inner(),
+            pose.translation.vector,
+        )
+    };
+    let name = |j: usize| description.joints[j].name.clone();
+    let mut rng = SplitMix64::new(0x1c_5e1f);
+    let mut solutions = Box::new(Solutions::<6, MAX_SOLUTIONS>::new());
+    for attempt in 0..SAMPLES {
+        let drawn: [f64; 6] = std::array::from_fn(|j| {
+            let (lower, upper) = description.joints[j].sample_range();
+            rng.uniform(lower, upper)
+        });
+        // Spread over the branches: the drawn pose's branch number `attempt` becomes the sample.
+        solutions.clear();
+        let pose = chain.forward(&drawn);
+        let seed = [0.0; 6];
+        if plan
+            .solve_into(&pose, &seed, Mode::Branches, &mut solutions, verify, name)
+            .is_err()
+        {
+            return Err(failure(plan, &pose, &drawn, "returned no solution"));
+        }
+        let sample = solutions[attempt % solutions.len()];
+        let pose = chain.forward(&sample);
+        solutions.clear();
+        if let Err(error) =
+            plan.solve_into(&pose, &sample, Mode::Every, &mut solutions, verify, name)
+        {
+            return Err(failure(plan, &pose, &sample, &format!("failed: {error}")));
+        }
+        let found = solutions.iter().any(|q| {
+            q.iter()
+                .zip(&sample)
+                .all(|(a, b)| (a - b).abs() <= TOLERANCE)
+        });
+        if !found {
+            return Err(failure(plan, &pose, &sample, "did not return it"));
+        }
+        for q in solutions.iter() {
+            let (position, angle) = pose_error(&chain.forward(q), &pose);
+            if position > TOLERANCE || angle > TOLERANCE {
+                return Err(format!(
+                    "dh-macro's IK self-check failed: the closed-form plan ({}) returned {q:?} for \
+                     the pose of {sample:?}, which misses it by {position:e} m, {angle:e} rad; no \
+                     code was generated. This is a bug in dh-macro: please report it with the YAML \
+                     file.",
+                    plan.family_name()
+                ));
+            }
+        }
+    }
+    Ok(())
+}
+
+fn failure(
+    plan: &Plan,
+    pose: &dh_runtime::nalgebra::Isometry3<f64>,
+    q: &[f64; 6],
+    what: &str,
+) -> String {
+    let step = plan
+        .missing_step(pose, q, 1e-6)
+        .unwrap_or("the limits or the verification");
+    format!(
+        "dh-macro's IK self-check failed: for the pose of {q:?} the closed-form plan ({}) {what}; \
+         the step that lost it: {step}. No code was generated. This is a bug in dh-macro: please \
+         report it with the YAML file.",
+        plan.family_name()
+    )
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use dh_runtime::ik::plan::Family;
+
+    fn load(file: &str) -> Description {
+        let path = format!("{}/../robots/{file}", env!("CARGO_MANIFEST_DIR"));
+        Description::from_file(&path).unwrap()
+    }
+
+    #[test]
+    fn the_built_in_plans_pass() {
+        for file in [
+            "kr210.yaml",
+            "puma560.yaml",
+            "ur5.yaml",
+            "ur10e.yaml",
+            "stanford.yaml",
+        ] {
+            let description = load(file);
+            run(&description, &Plan::build(&description).unwrap())
+                .unwrap_or_else(|e| panic!("{file}: {e}"));
+        }
+    }
+
+    /// Fault injection: a wrong constant in a step is caught and the step is named.
+    #[test]
+    fn a_wrong_constant_is_reported_with_its_step() {
+        let description = load("kr210.yaml");
+        let mut plan = Plan::build(&description).unwrap();
+        let Family::Spherical(spherical) = &mut plan.family else {
+            panic!("the KR210 has a spherical wrist");
+        };
+        spherical.wrist.reference_turned[1] += 1e-3;
+        let message = run(&description, &plan).unwrap_err();
+        assert!(
+            message.contains("the step that lost it: wrist"),
+            "{message}"
+        );
+
+        let mut plan = Plan::build(&load("ur5.yaml")).unwrap();
+        let Family::Parallel(parallel) = &mut plan.family else {
+            panic!("the UR5 has three parallel axes");
+        };
+        parallel.elbow.half_square_sum *= 1.001;
+        let message = run(&load("ur5.yaml"), &plan).unwrap_err();
+        assert!(
+            message.contains("the step that lost it: elbow"),
+            "{message}"
+        );
+    }
+}

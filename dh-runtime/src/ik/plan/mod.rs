@@ -1,0 +1,200 @@
+//! The IK plan: the decomposition of a 6-joint arm's inverse kinematics into typed steps
+//! (position/orientation decoupling, Paden–Kahan subproblems 1–4, prismatic steps, branch
+//! enumeration, verification), every geometric constant folded in, and the interpreter that runs it.
+//!
+//! A plan is built at compile time from the arm's geometry alone (`build`, behind the `loader`
+//! feature): the joint axes as lines and the zero pose at q = 0 of the numeric chain, so it does not
+//! depend on the DH convention, the joint signs and offsets, or the base and tool. It is plain data
+//! (`const`-able): `dh-macro` emits it as a `const` and calls [`Plan::solve_into`] on it, which is
+//! `#[inline(always)]`, so that every step is specialised to the arm's constants by the compiler
+//! (constant coefficients, zero terms and compile-time branches folded away, see
+//! [`subproblems`](super::subproblems)). The same function, called on a plan built at run time, is
+//! the interpreter the macro's compile-time self-check runs and the `dh` tool uses for
+//! descriptions loaded at run time ([`Plan::build`], [`Plan::solve`]).
+//!
+//! Families (each also read from the tool back to the base: the mirrored arm):
+//! - **spherical wrist**: axes 4, 5, 6 meet in one point; joints 1–3 place it ([`Position`]):
+//!   axes 2 ∥ 3 with axis 1 not parallel (subproblems 4, 3, 1; lateral shoulder offsets included),
+//!   or axes 1 and 2 meeting with a revolute joint 3 (subproblems 3, 2) or a prismatic one (the
+//!   Stanford arm: a quadratic, then subproblem 2); the wrist by subproblems 2 (or 4 and 1 for an
+//!   orthogonal wrist) and 1;
+//! - **three parallel axes**: axes 2 ∥ 3 ∥ 4, axis 1 not parallel to them, axes 5 and 6 meeting
+//!   (the Universal Robots arms): q1 by subproblem 4, q5 by subproblem 4 on the orientation, q6 by
+//!   subproblem 1, q2, q3, q4 in the plane by subproblems 3 and 1 and the remainder.
+//!
+//! Solution order (stable): the branches in the order the steps enumerate them (first solution of
+//! each step first), within one branch the 2π-equivalents inside the limits in ascending
+//! lexicographic order.
+
+mod families;
+mod sink;
+mod steps;
+
+#[cfg(feature = "loader")]
+mod build;
+#[cfg(feature = "loader")]
+mod diagnose;
+#[cfg(feature = "loader")]
+mod geometry;
+#[cfg(feature = "loader")]
+mod refusal;
+#[cfg(feature = "loader")]
+mod runtime;
+
+use alloc::borrow::Cow;
+
+use nalgebra::{Isometry3, Matrix3, Vector3};
+
+pub use families::{Branch, BranchSide, Family, Parallel, Spherical};
+pub use sink::{Mode, VERIFY_ANGLE_TOLERANCE, VERIFY_POSITION_TOLERANCE};
+pub use steps::{
+    half_turn, Angle, ArmBranch, Elbow, ElbowBranch, ParallelWrist, Position, Shoulder, Third,
+    Wrist, WristBranch, FAR_AWAY, SHOULDER_SINGULAR_DISTANCE, WRIST_SINGULAR_SINE,
+};
+
+#[cfg(feature = "loader")]
+pub use build::{most_solutions, MAX_SOLUTIONS, STRUCTURE_TOLERANCE};
+#[cfg(feature = "loader")]
+pub use geometry::{Geometry, GeometryJoint};
+#[cfg(feature = "loader")]
+pub use refusal::{Mismatch, NotClosedForm};
+#[cfg(feature = "loader")]
+pub use runtime::ClosedForm;
+
+use sink::Sink;
+
+use crate::{IkError, Solutions};
+
+/// The most configuration branches a plan enumerates (each family: two ways at each of three
+/// steps): the capacity of `inverse_branches`' set.
+pub const BRANCHES: usize = 8;
+
+/// The plan of a 6-joint arm's closed-form inverse kinematics (see the module docs).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Plan {
+    /// The family and its steps.
+    pub family: Family,
+    /// Whether the steps solve the reversed chain (tool to base: the mirrored family); solutions
+    /// are mapped back to the description's joint order.
+    pub reversed: bool,
+    /// The description's joint limits, in its order; `None` for a free joint. (Generated code
+    /// fills it with the robot's own `LIMITS`.)
+    pub limits: [Option<crate::Limits>; 6],
+    /// Which joints (description order) are prismatic.
+    pub prismatic: [bool; 6],
+}
+
+/// A forward-kinematics function for verification: the tool pose (rotation matrix, translation)
+/// from each joint's `(sin, cos)` and its value, in the description's order.
+pub trait Verify: Fn(&[(f64, f64); 6], &[f64; 6]) -> (Matrix3<f64>, Vector3<f64>) {}
+impl<F: Fn(&[(f64, f64); 6], &[f64; 6]) -> (Matrix3<f64>, Vector3<f64>)> Verify for F {}
+
+impl Plan {
+    /// Every solution of `pose` (or one per branch, by `mode`) into `out` (which must be empty),
+    /// each verified by `verify`; `seed` supplies the joints kept at singularities and `name` the
+    /// joint names of errors (0-based index).
+    ///
+    /// This is the interpreter of the plan, and what generated code calls on its `const` plan.
+    #[inline(always)]
+    pub fn solve_into<const C: usize>(
+        &self,
+        pose: &Isometry3<f64>,
+        seed: &[f64; 6],
+        mode: Mode,
+        out: &mut Solutions<6, C>,
+        verify: impl Verify,
+        name: impl Fn(usize) -> Cow<'static, str>,
+    ) -> Result<(), IkError> {
+        crate::pose::validate(pose)?;
+        let rotation = pose.rotation.to_rotation_matrix().into_inner();
+        let translation = pose.translation.vector;
+        // The steps solve the chain they were built on: for a reversed plan the inverse pose.
+        let (solve_rotation, solve_translation, solve_seed) = if self.reversed {
+            let inverse = rotation.transpose();
+            let mut reversed_seed = *seed;
+            reversed_seed.reverse();
+            (inverse, -(inverse * translation), reversed_seed)
+        } else {
+            (rotation, translation, *seed)
+        };
+        let mut sink = Sink {
+            reversed: self.reversed,
+            limits: &self.limits,
+            prismatic: &self.prismatic,
+            rotation,
+            translation,
+            out,
+            verify,
+            failures: Default::default(),
+            mode,
+        };
+        match &self.family {
+            Family::Spherical(plan) => {
+                plan.solve(&solve_rotation, &solve_translation, &solve_seed, &mut sink)?
+            }
+            Family::Parallel(plan) => {
+                plan.solve(&solve_rotation, &solve_translation, &solve_seed, &mut sink)?
+            }
+        }
+        if sink.out.is_empty() {
+            return Err(sink.failures.error(&self.limit_pairs(), name));
+        }
+        Ok(())
+    }
+
+    /// [`solve_into`](Self::solve_into) with a fresh solution set of capacity `C`.
+    #[inline(always)]
+    pub fn solve<const C: usize>(
+        &self,
+        pose: &Isometry3<f64>,
+        seed: &[f64; 6],
+        mode: Mode,
+        verify: impl Verify,
+        name: impl Fn(usize) -> Cow<'static, str>,
+    ) -> Result<Solutions<6, C>, IkError> {
+        // Built in place inside the result, so the set is never copied on return.
+        let mut result = Ok(Solutions::new());
+        if let Ok(solutions) = &mut result {
+            if let Err(error) = self.solve_into(pose, seed, mode, solutions, verify, name) {
+                result = Err(error);
+            }
+        }
+        result
+    }
+
+    /// The limits as `(lower, upper)` pairs.
+    #[inline(always)]
+    pub fn limit_pairs(&self) -> [Option<(f64, f64)>; 6] {
+        // Indexed by hand: `array::map` is not always inlined, which would hide the constant
+        // limits of a generated robot from the compiler.
+        let pair = |i: usize| self.limits[i].map(|l| (l.lower, l.upper));
+        [pair(0), pair(1), pair(2), pair(3), pair(4), pair(5)]
+    }
+
+    /// The point of the tool pose `pose` that the position steps place (for a spherical wrist at
+    /// the end: the wrist centre, where axes 4, 5, 6 meet), in the base frame; `None` for other
+    /// plans.
+    pub fn wrist_centre(&self, pose: &Isometry3<f64>) -> Option<nalgebra::Point3<f64>> {
+        match (&self.family, self.reversed) {
+            (Family::Spherical(plan), false) => {
+                let w = plan.wrist_in_tool;
+                Some(pose * nalgebra::Point3::new(w[0], w[1], w[2]))
+            }
+            _ => None,
+        }
+    }
+
+    /// The name of the plan's family, for messages (`spherical wrist`, `three parallel axes`,
+    /// with `(mirrored)` for a plan on the reversed chain).
+    pub fn family_name(&self) -> &'static str {
+        match (&self.family, self.reversed) {
+            (Family::Spherical(_), false) => "spherical wrist",
+            (Family::Spherical(_), true) => "spherical wrist at the shoulder (mirrored)",
+            (Family::Parallel(_), false) => "three parallel axes",
+            (Family::Parallel(_), true) => "three parallel axes (mirrored)",
+        }
+    }
+}
+
+#[cfg(all(test, feature = "loader"))]
+mod tests;

@@ -1,0 +1,217 @@
+//! Where a plan's branches go: mapped back to the description's joint order (for a plan built on
+//! the reversed chain), checked against the limits, verified by forward kinematics, and expanded
+//! into their 2π-equivalents (or, for `inverse_branches`, wrapped nearest 0).
+
+use nalgebra::{Matrix3, Vector3};
+
+use super::super::angles::{equivalent, equivalent_range};
+use super::super::failures::Failures;
+use super::steps::Angle;
+use crate::Solutions;
+
+/// Largest position error (metres) of a solution's forward kinematics against the requested pose.
+pub const VERIFY_POSITION_TOLERANCE: f64 = 1e-9;
+/// Largest orientation error (radians) of a solution's forward kinematics against the requested pose.
+pub const VERIFY_ANGLE_TOLERANCE: f64 = 1e-9;
+
+/// Which solutions of a branch are wanted.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Mode {
+    /// Every 2π-equivalent within the limits (`inverse`).
+    Every,
+    /// One per branch, each joint the equivalent nearest 0 within the limits (`inverse_branches`).
+    Branches,
+}
+
+/// Collects verified solutions into `out`.
+pub struct Sink<'a, const C: usize, F> {
+    pub(super) reversed: bool,
+    /// The plan's limits: read from the plan itself (for generated code a `static`, whose loads
+    /// fold), never from a copy on the stack that an opaque call could be assumed to change.
+    pub(super) limits: &'a [Option<crate::Limits>; 6],
+    pub(super) prismatic: &'a [bool; 6],
+    pub(super) rotation: Matrix3<f64>,
+    pub(super) translation: Vector3<f64>,
+    pub(super) out: &'a mut Solutions<6, C>,
+    pub(super) verify: F,
+    pub(super) failures: Failures,
+    pub(super) mode: Mode,
+}
+
+impl<const C: usize, F> Sink<'_, C, F>
+where
+    F: Fn(&[(f64, f64); 6], &[f64; 6]) -> (Matrix3<f64>, Vector3<f64>),
+{
+    /// The description's index of the plan's joint `j` (0-based).
+    #[inline(always)]
+    fn joint(&self, j: usize) -> usize {
+        if self.reversed {
+            5 - j
+        } else {
+            j
+        }
+    }
+
+    /// Whether the description's joint `joint` can take `value` (a revolute joint: some
+    /// 2π-equivalent of it) within its limits. Called with a literal `joint`, so that the limits
+    /// are constants once inlined (a loop over the joints would index them at run time).
+    #[inline(always)]
+    fn inside(&self, joint: usize, value: f64) -> bool {
+        match self.pair(joint) {
+            None => true,
+            Some((lower, upper)) if self.prismatic[joint] => {
+                let tolerance = super::super::angles::LIMIT_TOLERANCE;
+                value >= lower - tolerance && value <= upper + tolerance
+            }
+            limits => equivalent_range(value, limits).1 > 0,
+        }
+    }
+
+    /// Joint `joint`'s limits as `(lower, upper)`.
+    #[inline(always)]
+    fn pair(&self, joint: usize) -> Option<(f64, f64)> {
+        self.limits[joint].map(|l| (l.lower, l.upper))
+    }
+
+    /// All limits as pairs (for the cold failure paths).
+    #[cold]
+    fn pairs(&self) -> [Option<(f64, f64)>; 6] {
+        core::array::from_fn(|j| self.pair(j))
+    }
+
+    /// Whether the plan's joints 1–3 of `values` each have a value within their limits.
+    #[inline(always)]
+    pub fn within(&self, values: &[Angle]) -> bool {
+        self.inside(self.joint(0), values[0].value)
+            && self.inside(self.joint(1), values[1].value)
+            && self.inside(self.joint(2), values[2].value)
+    }
+
+    /// The first value within the limits of the description's joint `joint` equivalent to
+    /// `value`, and how many there are (step 2π; a prismatic joint: the value, clamped, or none).
+    #[inline(always)]
+    fn range(&self, joint: usize, value: f64) -> (f64, usize) {
+        if self.prismatic[joint] {
+            match self.pair(joint) {
+                Some((lower, upper)) => {
+                    let tolerance = super::super::angles::LIMIT_TOLERANCE;
+                    let inside = value >= lower - tolerance && value <= upper + tolerance;
+                    (value.clamp(lower, upper), usize::from(inside))
+                }
+                None => (value, 1),
+            }
+        } else {
+            equivalent_range(value, self.pair(joint))
+        }
+    }
+
+    /// Records a branch whose joints `values` (in the plan's order) are blocked by the limits.
+    #[cold]
+    pub fn record_blocked(&mut self, values: &[Angle; 6]) {
+        let (q, _) = self.description_order(values);
+        let pairs = self.pairs();
+        self.failures.record_blocked(&q, &pairs, self.prismatic);
+    }
+
+    #[inline(always)]
+    fn description_order(&self, values: &[Angle; 6]) -> ([f64; 6], [(f64, f64); 6]) {
+        let mut q = [0.0; 6];
+        let mut sin_cos = [(0.0, 1.0); 6];
+        for (j, angle) in values.iter().enumerate() {
+            let joint = self.joint(j);
+            q[joint] = angle.value;
+            sin_cos[joint] = angle.sin_cos;
+        }
+        (q, sin_cos)
+    }
+
+    /// Verifies the branch `values` (in the plan's order) and adds its solutions.
+    #[inline(always)]
+    pub fn push(&mut self, values: &[Angle; 6]) {
+        let (q, sin_cos) = self.description_order(values);
+        // Joint by joint with literal indices (see `inside`).
+        let ranges = [
+            self.range(0, q[0]),
+            self.range(1, q[1]),
+            self.range(2, q[2]),
+            self.range(3, q[3]),
+            self.range(4, q[4]),
+            self.range(5, q[5]),
+        ];
+        if ranges[0].1 == 0
+            || ranges[1].1 == 0
+            || ranges[2].1 == 0
+            || ranges[3].1 == 0
+            || ranges[4].1 == 0
+            || ranges[5].1 == 0
+        {
+            let pairs = self.pairs();
+            self.failures.record_blocked(&q, &pairs, self.prismatic);
+            return;
+        }
+        // ‖R₁ − R₂‖²_F = 8 sin²(θ/2) ≈ 2θ² for the angle θ between the rotations.
+        let (rotation, translation) = (self.verify)(&sin_cos, &q);
+        let angle2 = 0.5 * (rotation - self.rotation).norm_squared();
+        let position2 = (translation - self.translation).norm_squared();
+        let within = position2 <= VERIFY_POSITION_TOLERANCE * VERIFY_POSITION_TOLERANCE
+            && angle2 <= VERIFY_ANGLE_TOLERANCE * VERIFY_ANGLE_TOLERANCE;
+        if !within {
+            self.failures.record_inaccurate(position2, angle2);
+            return;
+        }
+        let (limits, prismatic) = (self.limits, self.prismatic);
+        let v = |joint: usize, k: usize| {
+            let first = ranges[joint].0;
+            if prismatic[joint] {
+                first
+            } else {
+                let pair = limits[joint].map(|l| (l.lower, l.upper));
+                equivalent(first, k, pair)
+            }
+        };
+        if self.mode == Mode::Branches {
+            // The equivalent nearest 0 of each joint.
+            let nearest = |joint: usize| {
+                let mut best = v(joint, 0);
+                for k in 1..ranges[joint].1 {
+                    let candidate = v(joint, k);
+                    if candidate.abs() < best.abs() {
+                        best = candidate;
+                    }
+                }
+                best
+            };
+            let q = [
+                nearest(0),
+                nearest(1),
+                nearest(2),
+                nearest(3),
+                nearest(4),
+                nearest(5),
+            ];
+            self.out.push(q);
+            return;
+        }
+        // Nested loops, last joint innermost: ascending lexicographic order of the equivalents.
+        for k0 in 0..ranges[0].1 {
+            let a = v(0, k0);
+            for k1 in 0..ranges[1].1 {
+                let b = v(1, k1);
+                for k2 in 0..ranges[2].1 {
+                    let c = v(2, k2);
+                    for k3 in 0..ranges[3].1 {
+                        let d = v(3, k3);
+                        for k4 in 0..ranges[4].1 {
+                            let e = v(4, k4);
+                            for k5 in 0..ranges[5].1 {
+                                if !self.out.push([a, b, c, d, e, v(5, k5)]) {
+                                    return;
+                                }
+                            }
+                        }
+                    }
+                }
+            }
+        }
+    }
+}

@@ -1,0 +1,777 @@
+//! The typed steps of a plan, each with every geometric constant folded in at compile time, and
+//! how each is solved. Rotations are carried as (cos, sin); joint (sin, cos) pairs as `(s, c)`.
+
+use nalgebra::Vector3;
+
+use super::super::angles::wrap;
+use super::super::failures::Failures;
+use super::super::subproblems::{
+    angle_of, dot, harmonic, harmonic_with_sigma, perpendicular, planar_rotation,
+    planar_rotation_from, rotate, scale, times, vector, Harmonic,
+};
+use crate::{math, trig};
+
+/// Below this distance (metres) of the point from axis 1 the shoulder is singular: joint 1 keeps
+/// its seed value (and its half-turn), which reproduces the pose to well within the tolerance.
+pub const SHOULDER_SINGULAR_DISTANCE: f64 = 1e-12;
+/// Below this `|sin|` of the angle between the first wrist axis and the axis it must point along,
+/// the wrist is singular: that joint keeps its seed value and the last one takes the rest.
+pub const WRIST_SINGULAR_SINE: f64 = 1e-13;
+/// Points farther than this (metres) from axis 1 are rejected as unreachable before any
+/// arithmetic that could overflow.
+pub const FAR_AWAY: f64 = 1e12;
+
+/// A joint value with its `(sin, cos)`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Angle {
+    /// The value (radians, or metres for a prismatic joint).
+    pub value: f64,
+    /// `(sin, cos)` of a revolute joint's value (`(0, 1)` for a prismatic joint).
+    pub sin_cos: (f64, f64),
+}
+
+impl Angle {
+    /// From `(cos, sin)` of a solved rotation.
+    #[inline(always)]
+    fn from_cos_sin(c: f64, s: f64) -> Self {
+        Angle {
+            value: math::atan2(s, c),
+            sin_cos: (s, c),
+        }
+    }
+
+    /// A joint kept at its seed (a singular configuration), wrapped so that the value and its
+    /// sine and cosine agree for any seed.
+    #[inline(always)]
+    fn kept(seed: f64) -> Self {
+        let value = wrap(seed);
+        Angle {
+            value,
+            sin_cos: trig::sin_cos(value),
+        }
+    }
+
+    /// Half a turn further, in (−π, π].
+    #[inline(always)]
+    fn half_turn(self) -> Self {
+        let (s, c) = self.sin_cos;
+        Angle {
+            value: half_turn(self.value),
+            sin_cos: (-s, -c),
+        }
+    }
+
+    #[inline(always)]
+    fn cos(&self) -> f64 {
+        self.sin_cos.1
+    }
+
+    #[inline(always)]
+    fn sin(&self) -> f64 {
+        self.sin_cos.0
+    }
+}
+
+/// The flip of a joint by half a turn, kept in (−π, π].
+#[inline(always)]
+pub fn half_turn(angle: f64) -> f64 {
+    if angle > 0.0 {
+        angle - core::f64::consts::PI
+    } else {
+        angle + core::f64::consts::PI
+    }
+}
+
+/// Joint 1 by subproblem 4: turn a point about axis 1 so that its component along the normal `n`
+/// of the parallel axes that follow takes the value those axes cannot change.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Shoulder {
+    /// ω1.
+    pub axis: [f64; 3],
+    /// A point p1 on axis 1.
+    pub point: [f64; 3],
+    /// n: the direction the next joints keep the component along.
+    pub normal: [f64; 3],
+    /// ω1 × n.
+    pub cross: [f64; 3],
+    /// n · ω1.
+    pub dot: f64,
+    /// n · (P0 − p1): the component the point must have, seen from axis 1 turned back.
+    pub height: f64,
+    /// `dot` and `height` are exactly 0: the two solutions are exactly half a turn apart.
+    pub half_turn: bool,
+    /// How far the arm reaches from p1 at most (for the far-away error).
+    pub reach: f64,
+}
+
+impl Shoulder {
+    /// The joint-1 solutions for the point at `u = P − p1` (one or two; two when singular, the
+    /// seed and its half-turn).
+    #[inline(always)]
+    pub fn solve(
+        &self,
+        u: &Vector3<f64>,
+        seed: f64,
+        out: &mut [Angle; 2],
+    ) -> Result<usize, crate::IkError> {
+        if u.norm_squared() > FAR_AWAY * FAR_AWAY {
+            return Err(crate::IkError::Unreachable {
+                distance: u.norm() - self.reach,
+            });
+        }
+        let along1 = dot(&self.axis, u);
+        let a = dot(&self.normal, u) - scale(self.dot, along1);
+        let b = dot(&self.cross, u);
+        let d = self.height - scale(self.dot, along1);
+        let singular2 = SHOULDER_SINGULAR_DISTANCE * SHOULDER_SINGULAR_DISTANCE;
+        match harmonic(a, b, d, a * a + b * b, singular2) {
+            Harmonic::Two([(c0, s0), (c1, s1)]) => {
+                out[0] = Angle::from_cos_sin(c0, s0);
+                out[1] = if self.half_turn {
+                    out[0].half_turn()
+                } else {
+                    Angle::from_cos_sin(c1, s1)
+                };
+                Ok(2)
+            }
+            Harmonic::One((c, s)) => {
+                out[0] = Angle::from_cos_sin(c, s);
+                Ok(1)
+            }
+            Harmonic::Degenerate if d.abs() <= SHOULDER_SINGULAR_DISTANCE => {
+                // The point on axis 1: any q1 works; keep the seed and its half-turn.
+                out[0] = Angle::kept(seed);
+                out[1] = out[0].half_turn();
+                Ok(2)
+            }
+            Harmonic::Degenerate => Err(crate::IkError::Unreachable { distance: d.abs() }),
+            Harmonic::None { excess } => Err(crate::IkError::Unreachable { distance: excess }),
+        }
+    }
+}
+
+/// One elbow solution: joints 2 and 3, and (cos, sin) of the rotation by q2 ± q3 they make
+/// together about their common direction.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ElbowBranch {
+    /// Joint 2.
+    pub q2: Angle,
+    /// Joint 3.
+    pub q3: Angle,
+    /// (cos, sin) of q2 + (ω3 · ω2) q3.
+    pub sum: (f64, f64),
+}
+
+/// Joints 2 and 3 on parallel axes: subproblem 3 for joint 3 (the point's distance from axis 2),
+/// then subproblem 1 for joint 2.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Elbow {
+    /// ω2.
+    pub axis2: [f64; 3],
+    /// P0 − p3 perpendicular to axis 3 (the forearm in the plane of motion).
+    pub forearm: [f64; 3],
+    /// ω3 × `forearm`.
+    pub forearm_turned: [f64; 3],
+    /// p2 − p3 perpendicular to axis 3 (the upper arm, seen from the elbow).
+    pub upper_arm: [f64; 3],
+    /// `upper_arm · forearm` (the A of subproblem 3).
+    pub cos_coefficient: f64,
+    /// `upper_arm · forearm_turned` (the B of subproblem 3).
+    pub sin_coefficient: f64,
+    /// (|forearm|² + |upper arm|²) / 2.
+    pub half_square_sum: f64,
+    /// (|forearm| · |upper arm|)².
+    pub r2: f64,
+    /// The in-plane reach from axis 2: `(| |u| − |v| |, |u| + |v|)`.
+    pub reach: (f64, f64),
+    /// 2 atan2(B, A): the elbow pair is φ ± β, so the second is 2φ − the first.
+    pub twice_phase: f64,
+    /// ω2 · ω3: +1 or −1.
+    pub parallel_sign: f64,
+}
+
+impl Elbow {
+    /// The elbow solutions that put the point at `x` (relative to a point on axis 2, with the
+    /// joints before axis 2 undone); `seed2` is kept for joint 2 when the point is on axis 2.
+    #[inline(always)]
+    pub fn solve(
+        &self,
+        x: &Vector3<f64>,
+        seed2: f64,
+        failures: &mut Failures,
+        out: &mut [ElbowBranch; 2],
+    ) -> usize {
+        let across = perpendicular(&self.axis2, x);
+        let distance2 = across.norm_squared();
+        let elbows = harmonic(
+            self.cos_coefficient,
+            self.sin_coefficient,
+            self.half_square_sum - 0.5 * distance2,
+            self.r2,
+            0.0,
+        );
+        let (pair, count) = match elbows {
+            Harmonic::Two(two) => (two, 2),
+            Harmonic::One(one) => ([one, one], 1),
+            Harmonic::Degenerate | Harmonic::None { .. } => {
+                failures.record_reach(distance2, self.reach);
+                return 0;
+            }
+        };
+        let mut first_q3 = 0.0;
+        for (elbow, &(c3, s3)) in pair[..count].iter().enumerate() {
+            let q3 = if elbow == 0 {
+                math::atan2(s3, c3)
+            } else {
+                // 2φ ∈ (−2π, 2π] and q3 ∈ (−π, π]: one exact step of 2π wraps it.
+                let q3 = self.twice_phase - first_q3;
+                if q3 > core::f64::consts::PI {
+                    q3 - core::f64::consts::TAU
+                } else if q3 <= -core::f64::consts::PI {
+                    q3 + core::f64::consts::TAU
+                } else {
+                    q3
+                }
+            };
+            first_q3 = q3;
+            // Joint 2: turn the elbow's point onto the target about axis 2.
+            let reached = times(&self.forearm, c3) + times(&self.forearm_turned, s3)
+                - vector(&self.upper_arm);
+            let q2 = match angle_of(planar_rotation(&self.axis2, &reached, &across)) {
+                Some((value, c, s)) => Angle {
+                    value,
+                    sin_cos: (s, c),
+                },
+                // The point on axis 2: q2 does not move it; keep the seed.
+                None => Angle::kept(seed2),
+            };
+            let (s2, c2) = q2.sin_cos;
+            let sum = if self.parallel_sign > 0.0 {
+                (c2 * c3 - s2 * s3, s2 * c3 + c2 * s3)
+            } else {
+                (c2 * c3 + s2 * s3, s2 * c3 - c2 * s3)
+            };
+            out[elbow] = ElbowBranch {
+                q2,
+                q3: Angle {
+                    value: q3,
+                    sin_cos: (s3, c3),
+                },
+                sum,
+            };
+        }
+        count
+    }
+}
+
+/// The third joint of an arm whose axes 1 and 2 meet: what sets the point's distance from where
+/// they meet.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Third {
+    /// A revolute joint: subproblem 3 (turn the point about axis 3 to a distance from the centre).
+    Revolute {
+        /// ω3.
+        axis: [f64; 3],
+        /// P0 − p3.
+        arm: [f64; 3],
+        /// c − p3 (the centre seen from axis 3).
+        centre: [f64; 3],
+        /// A of `A cos q3 + B sin q3 = D0 − ρ²/2`.
+        cos_coefficient: f64,
+        /// B of it.
+        sin_coefficient: f64,
+        /// D0.
+        offset: f64,
+        /// A² + B².
+        r2: f64,
+        /// The distances from the centre the point can take: (nearest, farthest).
+        reach: (f64, f64),
+    },
+    /// A prismatic joint: the distance is quadratic in its value.
+    Prismatic {
+        /// The unit direction it slides along (joint sign included).
+        direction: [f64; 3],
+        /// P0 − c.
+        offset: [f64; 3],
+        /// direction · (P0 − c).
+        along: f64,
+        /// |(P0 − c) ⟂ direction|²: the nearest the point comes to the centre, squared.
+        across2: f64,
+    },
+}
+
+/// One branch of an arm (joints 1–3).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ArmBranch {
+    /// Joints 1, 2, 3.
+    pub q: [Angle; 3],
+    /// (cos, sin) of the rotation of joints 2 and 3 together (parallel axes only).
+    pub sum: (f64, f64),
+    /// Which output of the first and of the second two-way step this branch is (0 or 1).
+    pub index: [u8; 2],
+}
+
+/// Joints 1–3 placing a point fixed to link 3 (the wrist centre): the position part of a
+/// decoupled arm, reusable on its own (position-only inverse kinematics).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Position {
+    /// Axes 2 and 3 parallel, axis 1 not: subproblem 4 (joint 1), 3 (joint 3), 1 (joint 2).
+    Parallel {
+        /// Joint 1.
+        shoulder: Shoulder,
+        /// A point p2 on axis 2.
+        point2: [f64; 3],
+        /// Joints 2 and 3.
+        elbow: Elbow,
+    },
+    /// Axes 1 and 2 meet at a point: joint 3 sets the distance from it (subproblem 3, or a
+    /// quadratic for a prismatic joint), then subproblem 2 gives joints 1 and 2.
+    Intersecting {
+        /// Where axes 1 and 2 meet.
+        centre: [f64; 3],
+        /// ω1.
+        axis1: [f64; 3],
+        /// ω2.
+        axis2: [f64; 3],
+        /// ω1 · ω2.
+        dot12: f64,
+        /// ω1 × ω2.
+        cross12: [f64; 3],
+        /// Joint 3.
+        third: Third,
+        /// How far the point can be from the centre at most (for the far-away error).
+        reach: f64,
+    },
+}
+
+impl Position {
+    /// Every arm branch that puts the point at `target` (up to 4), `seed` supplying joints kept
+    /// at singularities.
+    #[inline(always)]
+    pub fn solve(
+        &self,
+        target: &Vector3<f64>,
+        seed: &[f64; 3],
+        failures: &mut Failures,
+        out: &mut [ArmBranch; 4],
+    ) -> Result<usize, crate::IkError> {
+        match self {
+            Position::Parallel {
+                shoulder,
+                point2,
+                elbow,
+            } => {
+                let u = target - vector(&shoulder.point);
+                let mut shoulders = [Angle::kept(0.0); 2];
+                let count = shoulder.solve(&u, seed[0], &mut shoulders)?;
+                let mut slot = 0;
+                for (first, q1) in shoulders[..count].iter().enumerate() {
+                    let x = rotate(&shoulder.axis, q1.cos(), -q1.sin(), &u)
+                        + (vector(&shoulder.point) - vector(point2));
+                    let mut elbows = [ElbowBranch {
+                        q2: *q1,
+                        q3: *q1,
+                        sum: (1.0, 0.0),
+                    }; 2];
+                    let n = elbow.solve(&x, seed[1], failures, &mut elbows);
+                    for (second, e) in elbows[..n].iter().enumerate() {
+                        out[slot] = ArmBranch {
+                            q: [*q1, e.q2, e.q3],
+                            sum: e.sum,
+                            index: [first as u8, second as u8],
+                        };
+                        slot += 1;
+                    }
+                }
+                Ok(slot)
+            }
+            Position::Intersecting {
+                centre,
+                axis1,
+                axis2,
+                dot12,
+                cross12,
+                third,
+                reach,
+            } => {
+                let b = target - vector(centre);
+                let rho2 = b.norm_squared();
+                if rho2 > FAR_AWAY * FAR_AWAY {
+                    return Err(crate::IkError::Unreachable {
+                        distance: b.norm() - reach,
+                    });
+                }
+                // Joint 3: the point at distance ρ from the centre, as a vector from it.
+                let mut thirds = [(Angle::kept(0.0), Vector3::zeros()); 2];
+                let count = match third {
+                    Third::Revolute {
+                        axis,
+                        arm,
+                        centre: seen,
+                        cos_coefficient,
+                        sin_coefficient,
+                        offset,
+                        r2,
+                        reach,
+                    } => {
+                        let d = offset - 0.5 * rho2;
+                        let (pair, n) =
+                            match harmonic(*cos_coefficient, *sin_coefficient, d, *r2, 0.0) {
+                                Harmonic::Two(two) => (two, 2),
+                                Harmonic::One(one) => ([one, one], 1),
+                                Harmonic::Degenerate | Harmonic::None { .. } => {
+                                    failures.record_reach(rho2, *reach);
+                                    return Ok(0);
+                                }
+                            };
+                        for (slot, &(c, s)) in thirds.iter_mut().zip(&pair[..n]) {
+                            let a = rotate(axis, c, s, &vector(arm)) - vector(seen);
+                            *slot = (Angle::from_cos_sin(c, s), a);
+                        }
+                        n
+                    }
+                    Third::Prismatic {
+                        direction,
+                        offset,
+                        along,
+                        across2,
+                    } => {
+                        let discriminant = rho2 - across2;
+                        if discriminant
+                            < -super::super::subproblems::CLAMP_TOLERANCE * rho2.max(*across2)
+                        {
+                            failures.record_excess(math::sqrt(*across2) - math::sqrt(rho2));
+                            return Ok(0);
+                        }
+                        let sigma = math::sqrt(discriminant.max(0.0));
+                        let n = if sigma > 0.0 { 2 } else { 1 };
+                        for (k, slot) in thirds.iter_mut().take(n).enumerate() {
+                            let value = -along + if k == 0 { sigma } else { -sigma };
+                            let a = vector(offset) + times(direction, value);
+                            *slot = (
+                                Angle {
+                                    value,
+                                    sin_cos: (0.0, 1.0),
+                                },
+                                a,
+                            );
+                        }
+                        n
+                    }
+                };
+                // Joints 1 and 2: subproblem 2, R1 R2 a = b.
+                let mut slot = 0;
+                let inverse = 1.0 / (1.0 - dot12 * dot12);
+                let along_b = dot(axis1, &b);
+                for (first, (q3, a)) in thirds[..count].iter().enumerate() {
+                    let along_a = dot(axis2, a);
+                    let alpha = (along_b - scale(*dot12, along_a)) * inverse;
+                    let beta = (along_a - scale(*dot12, along_b)) * inverse;
+                    let gamma2 = if *dot12 == 0.0 {
+                        // Orthogonal axes: |a|² − α² is |b ⟂ ω1|² (|a| = |b|), free of cancellation.
+                        perpendicular(axis1, &b).norm_squared() - beta * beta
+                    } else {
+                        (a.norm_squared()
+                            - alpha * alpha
+                            - beta * beta
+                            - 2.0 * alpha * beta * dot12)
+                            * inverse
+                    };
+                    if gamma2 < -super::super::subproblems::CLAMP_TOLERANCE * rho2 {
+                        failures.record_excess(math::sqrt(-gamma2));
+                        continue;
+                    }
+                    let gamma = math::sqrt(gamma2.max(0.0));
+                    let signs: &[f64] = if gamma > 0.0 { &[1.0, -1.0] } else { &[1.0] };
+                    for (second, &sign) in signs.iter().enumerate() {
+                        let z =
+                            times(axis1, alpha) + times(axis2, beta) + times(cross12, sign * gamma);
+                        let q2 = match angle_of(planar_rotation(axis2, a, &z)) {
+                            Some((value, c, s)) => Angle {
+                                value,
+                                sin_cos: (s, c),
+                            },
+                            None => Angle::kept(seed[1]),
+                        };
+                        let q1 = match angle_of(planar_rotation(axis1, &z, &b)) {
+                            Some((value, c, s)) => Angle {
+                                value,
+                                sin_cos: (s, c),
+                            },
+                            None => Angle::kept(seed[0]),
+                        };
+                        out[slot] = ArmBranch {
+                            q: [q1, q2, *q3],
+                            sum: (1.0, 0.0),
+                            index: [first as u8, second as u8],
+                        };
+                        slot += 1;
+                    }
+                }
+                Ok(slot)
+            }
+        }
+    }
+
+    /// `v` with the rotations of joints 1–3 of `arm` undone.
+    #[inline(always)]
+    pub fn undo(&self, arm: &ArmBranch, v: &Vector3<f64>) -> Vector3<f64> {
+        let [q1, q2, q3] = &arm.q;
+        match self {
+            Position::Parallel {
+                shoulder, elbow, ..
+            } => {
+                let v = rotate(&shoulder.axis, q1.cos(), -q1.sin(), v);
+                rotate(&elbow.axis2, arm.sum.0, -arm.sum.1, &v)
+            }
+            Position::Intersecting {
+                axis1,
+                axis2,
+                third,
+                ..
+            } => {
+                let v = rotate(axis1, q1.cos(), -q1.sin(), v);
+                let v = rotate(axis2, q2.cos(), -q2.sin(), &v);
+                match third {
+                    Third::Revolute { axis, .. } => rotate(axis, q3.cos(), -q3.sin(), &v),
+                    Third::Prismatic { .. } => v,
+                }
+            }
+        }
+    }
+}
+
+/// One wrist branch: joints 4, 5, 6.
+pub type WristBranch = [Angle; 3];
+
+/// Joints 4–6 of a spherical wrist: subproblem 2 puts axis 6 where the pose has it (for an
+/// orthogonal wrist: subproblem 4 for joint 4, which is exact at any q5, then subproblem 1 for
+/// joint 5), then subproblem 1 gives joint 6.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Wrist {
+    /// ω4.
+    pub axis4: [f64; 3],
+    /// ω5.
+    pub axis5: [f64; 3],
+    /// ω6.
+    pub axis6: [f64; 3],
+    /// ω4 × ω5.
+    pub cross45: [f64; 3],
+    /// ω4 ⟂ ω5 and ω5 ⟂ ω6 (whatever the angle of ω4 and ω6 at q = 0).
+    pub orthogonal: bool,
+    /// ω4 · ω5.
+    pub dot45: f64,
+    /// ω5 · ω6.
+    pub dot56: f64,
+    /// ω5 × ω6.
+    pub cross56: [f64; 3],
+    /// ω6 − (ω5 · ω6) ω5.
+    pub axis6_perpendicular: [f64; 3],
+    /// A unit vector e ⟂ ω6 that measures the rotation of joint 6.
+    pub reference: [f64; 3],
+    /// ω6 × e.
+    pub reference_turned: [f64; 3],
+}
+
+impl Wrist {
+    /// The wrist branches that turn axis 6 onto `target` and the reference onto `reference`
+    /// (both with joints 1–3 undone); `seed4` is kept at the singularity.
+    #[inline(always)]
+    pub fn solve(
+        &self,
+        target: &Vector3<f64>,
+        reference: &Vector3<f64>,
+        seed4: f64,
+        failures: &mut Failures,
+        out: &mut [WristBranch; 2],
+    ) -> usize {
+        let count = if self.orthogonal {
+            self.orthogonal_branches(target, seed4, out)
+        } else {
+            match self.general_branches(target, seed4, out) {
+                Some(n) => n,
+                None => {
+                    failures.record_orientation(0.0);
+                    return 0;
+                }
+            }
+        };
+        for branch in out[..count].iter_mut() {
+            let [q4, q5, _] = *branch;
+            let rest = rotate(
+                &self.axis5,
+                q5.cos(),
+                -q5.sin(),
+                &rotate(&self.axis4, q4.cos(), -q4.sin(), reference),
+            );
+            let (c6, s6) = (
+                dot(&self.reference, &rest),
+                dot(&self.reference_turned, &rest),
+            );
+            branch[2] = Angle::from_cos_sin(c6, s6);
+        }
+        count
+    }
+
+    /// ω5 · R4ᵀ t = 0 (subproblem 4 with D = 0: its two solutions half a turn apart, exact from
+    /// the components of t ⟂ ω4), then q5 turns ω6 onto R4ᵀ t (subproblem 1).
+    #[inline(always)]
+    fn orthogonal_branches(
+        &self,
+        target: &Vector3<f64>,
+        seed4: f64,
+        out: &mut [WristBranch; 2],
+    ) -> usize {
+        let a = dot(&self.axis5, target);
+        let b = dot(&self.cross45, target);
+        let off = math::sqrt(a * a + b * b);
+        let (first, count) = if off < WRIST_SINGULAR_SINE {
+            (Angle::kept(seed4), 1)
+        } else {
+            (Angle::from_cos_sin(-b / off, a / off), 2)
+        };
+        for (k, slot) in out.iter_mut().enumerate().take(count) {
+            let q4 = if k == 0 { first } else { first.half_turn() };
+            let y = rotate(&self.axis4, q4.cos(), -q4.sin(), target);
+            let (rc, rs) = planar_rotation_from(&self.axis5, &self.axis6, &self.cross56, &y);
+            let q5 = Angle::from_cos_sin(rc, rs);
+            let norm = math::sqrt(rc * rc + rs * rs);
+            let q5 = Angle {
+                value: q5.value,
+                sin_cos: (rs / norm, rc / norm),
+            };
+            *slot = [q4, q5, q4];
+        }
+        count
+    }
+
+    /// Subproblem 2 for axes meeting at any angles; `None` when the orientation is out of reach.
+    #[inline(always)]
+    fn general_branches(
+        &self,
+        target: &Vector3<f64>,
+        seed4: f64,
+        out: &mut [WristBranch; 2],
+    ) -> Option<usize> {
+        let (k45, c56) = (self.dot45, self.dot56);
+        let tau = dot(&self.axis4, target);
+        let den = 1.0 - k45 * k45;
+        let a = (tau - k45 * c56) / den;
+        let b = (c56 - k45 * tau) / den;
+        let off = perpendicular(&self.axis4, target).norm();
+        let singular = off < WRIST_SINGULAR_SINE;
+        let g2 = (1.0 - a * a - b * b - 2.0 * a * b * k45) / den;
+        if g2 < -super::super::subproblems::CLAMP_TOLERANCE {
+            return None;
+        }
+        let g = math::sqrt(g2.max(0.0));
+        let flips = if singular || g == 0.0 { 1 } else { 2 };
+        let norm5 = 1.0 - c56 * c56;
+        for (flip, slot) in out.iter_mut().enumerate().take(flips) {
+            let sign = if flip == 0 { 1.0 } else { -1.0 };
+            let z = times(&self.axis4, a) + times(&self.axis5, b) + times(&self.cross45, sign * g);
+            let c5 = dot(&self.axis6_perpendicular, &z) / norm5;
+            let s5 = dot(&self.cross56, &z) / norm5;
+            let q4 = if singular {
+                Angle::kept(seed4)
+            } else {
+                match angle_of(planar_rotation(&self.axis4, &z, target)) {
+                    Some((value, c, s)) => Angle {
+                        value,
+                        sin_cos: (s, c),
+                    },
+                    None => Angle::kept(seed4),
+                }
+            };
+            *slot = [q4, Angle::from_cos_sin(c5, s5), q4];
+        }
+        Some(flips)
+    }
+}
+
+/// The wrist of an arm whose axes 2, 3, 4 are parallel and whose axes 5 and 6 meet (the
+/// Universal Robots arms): q5 by subproblem 4 (the component of axis 6 along the parallel axes is
+/// what joint 5 alone sets), q6 by subproblem 1, and the sum angle of joints 2–4 by subproblem 1.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ParallelWrist {
+    /// n = ω2 (ω3 and ω4 are ±n).
+    pub normal: [f64; 3],
+    /// ω5.
+    pub axis5: [f64; 3],
+    /// ω6.
+    pub axis6: [f64; 3],
+    /// A of `A cos q5 + B sin q5 = n · t − k`: n · (ω6 − (ω5 · ω6) ω5).
+    pub cos_coefficient: f64,
+    /// B: n · (ω5 × ω6).
+    pub sin_coefficient: f64,
+    /// k = (n · ω5)(ω5 · ω6).
+    pub offset: f64,
+    /// A² + B².
+    pub r2: f64,
+    /// n ⟂ ω5 and ω5 ⟂ ω6: then A² + B² = 1 and √(r² − D²) is |t ⟂ n|, exact near q5's
+    /// singularity.
+    pub orthogonal: bool,
+    /// A unit vector v ⟂ n whose turn about n measures q2 + q3 + q4.
+    pub spin: [f64; 3],
+    /// n × v.
+    pub spin_turned: [f64; 3],
+}
+
+impl ParallelWrist {
+    /// The joint-5 solutions for axis 6 at `target` (joint 1 undone).
+    #[inline(always)]
+    pub fn fifth(
+        &self,
+        target: &Vector3<f64>,
+        failures: &mut Failures,
+        out: &mut [Angle; 2],
+    ) -> usize {
+        let d = dot(&self.normal, target) - self.offset;
+        let solutions = if self.orthogonal {
+            let sigma = perpendicular(&self.normal, target).norm();
+            harmonic_with_sigma(self.cos_coefficient, self.sin_coefficient, d, sigma, 1.0)
+        } else {
+            harmonic(self.cos_coefficient, self.sin_coefficient, d, self.r2, 0.0)
+        };
+        match solutions {
+            Harmonic::Two([(c0, s0), (c1, s1)]) => {
+                out[0] = Angle::from_cos_sin(c0, s0);
+                out[1] = Angle::from_cos_sin(c1, s1);
+                2
+            }
+            Harmonic::One((c, s)) => {
+                out[0] = Angle::from_cos_sin(c, s);
+                1
+            }
+            Harmonic::Degenerate => 0,
+            Harmonic::None { excess } => {
+                failures.record_orientation(excess);
+                0
+            }
+        }
+    }
+
+    /// Joint 6: turn `m = R_allᵀ R1 n` about ω6 onto R5ᵀ n (the seed at the singularity).
+    #[inline(always)]
+    pub fn sixth(&self, m: &Vector3<f64>, q5: &Angle, seed6: f64) -> Angle {
+        let goal = rotate(&self.axis5, q5.cos(), -q5.sin(), &vector(&self.normal));
+        match angle_of(planar_rotation(&self.axis6, m, &goal)) {
+            Some((value, c, s)) if (c * c + s * s) > 0.0 => Angle {
+                value,
+                sin_cos: (s, c),
+            },
+            _ => Angle::kept(seed6),
+        }
+    }
+
+    /// (angle, cos, sin) of q2 + q3 + q4 (with the parallel signs) from `y = R234 v`.
+    #[inline(always)]
+    pub fn spin_of(&self, y: &Vector3<f64>) -> Angle {
+        let (rc, rs) = planar_rotation_from(&self.normal, &self.spin, &self.spin_turned, y);
+        let norm = math::sqrt(rc * rc + rs * rs);
+        Angle {
+            value: math::atan2(rs, rc),
+            sin_cos: (rs / norm, rc / norm),
+        }
+    }
+}

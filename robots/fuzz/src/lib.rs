@@ -1,0 +1,337 @@
+//! The contract the IK fuzz target holds every built-in robot to, as plain functions that panic on
+//! a violation: the target calls them, and so does the stable test suite's replay of every input
+//! the fuzzer once broke (`tests/tests/fuzz_regressions.rs` includes this file), so a fixed crash
+//! stays fixed without nightly.
+//!
+//! The input is structured ([`Input`], built by `arbitrary` from the fuzzer's bytes): which robot,
+//! where the pose comes from ([`PoseSource`]) and the seed of `inverse_nearest` ([`Seed`]). Poses
+//! come from joint vectors within the limits, from such vectors driven onto a singular surface
+//! of the arm and moved off it by ε = 10⁻ᵏ (k up to 15, or exactly on it), from raw positions and
+//! quaternions (non-unit, zero, non-finite), and from reachable orientations at huge but finite
+//! positions.
+//!
+//! The contract: no panic; `inverse` and `inverse_nearest` return either solutions that are finite,
+//! within the limits ([`LIMIT_TOLERANCE`]) and reproduce the pose within [`POSE_TOLERANCE`], or a
+//! typed error whose numbers are not NaN; a pose reached by forward kinematics of joints within
+//! the limits has at least one solution when the robot's IK is closed-form.
+
+use std::sync::OnceLock;
+
+use arbitrary::Arbitrary;
+use dh_runtime::nalgebra::{DMatrix, Isometry3, Quaternion, Translation3, UnitQuaternion};
+use dh_runtime::{IkError, IkMode};
+use robots::registry::{self, Robot, RobotError};
+
+/// A solution must reproduce the requested pose within this (metres and radians).
+pub const POSE_TOLERANCE: f64 = 1e-10;
+
+/// A solution may lie this far (radians or metres) outside a limit: rounding only.
+pub const LIMIT_TOLERANCE: f64 = 1e-12;
+
+/// One fuzz case.
+#[derive(Arbitrary, Debug, Clone)]
+pub struct Input {
+    /// Which built-in robot (modulo their number).
+    pub robot: u8,
+    /// Where the pose comes from.
+    pub pose: PoseSource,
+    /// The `current` joints given to `inverse_nearest`.
+    pub seed: Seed,
+}
+
+/// Where a fuzz case's pose comes from. Joint values are fractions of each joint's sampling range
+/// (`u16::MAX` is the upper limit); robots with fewer joints ignore the extra values.
+#[derive(Arbitrary, Debug, Clone)]
+pub enum PoseSource {
+    /// Forward kinematics of joints within the limits.
+    Joints([u16; 7]),
+    /// The same, with joint `joint` first moved along its range onto the nearest singular value
+    /// of the arm (where the Jacobian loses rank), then off it by ±10^−`exponent` (exactly on it
+    /// for an exponent above 15).
+    NearSingular {
+        /// The joint vector, as fractions of the ranges.
+        joints: [u16; 7],
+        /// The joint moved (modulo the joint count).
+        joint: u8,
+        /// ε = 10^−(exponent mod 17).
+        exponent: u8,
+        /// Which side of the singular value.
+        negative: bool,
+    },
+    /// A raw position and quaternion (w, x, y, z), not normalised: anything at all.
+    Raw {
+        /// x, y, z.
+        position: [f64; 3],
+        /// w, x, y, z.
+        quaternion: [f64; 4],
+    },
+    /// A reachable orientation at a position scaled by 10^(exponent mod 300).
+    Far {
+        /// The joint vector whose pose is scaled.
+        joints: [u16; 7],
+        /// The decimal exponent.
+        exponent: u16,
+    },
+}
+
+/// The `current` joints of `inverse_nearest`.
+#[derive(Arbitrary, Debug, Clone)]
+pub enum Seed {
+    /// The source joints of the pose (zero for a raw pose).
+    Source,
+    /// The source moved by `offset / 64` radians (or metres) per joint.
+    Offset([i8; 7]),
+    /// Any values at all (non-finite ones must be refused, not solved).
+    Raw([f64; 7]),
+}
+
+/// The built-in robots, built once.
+fn robots() -> &'static [Box<dyn Robot>] {
+    static ROBOTS: OnceLock<Vec<Box<dyn Robot>>> = OnceLock::new();
+    ROBOTS.get_or_init(registry::builtin)
+}
+
+/// The sampling range of a joint: its limits, or ±π (revolute) / [0, 1] m (prismatic) without.
+fn range(robot: &dyn Robot, joint: usize) -> (f64, f64) {
+    robot.description().joints[joint].sample_range()
+}
+
+/// Joint values from fractions of the ranges.
+fn joints_from(robot: &dyn Robot, fractions: &[u16; 7]) -> Vec<f64> {
+    (0..robot.dof())
+        .map(|j| {
+            let (lower, upper) = range(robot, j);
+            lower + (upper - lower) * f64::from(fractions[j]) / f64::from(u16::MAX)
+        })
+        .collect()
+}
+
+/// A measure of the Jacobian's rank loss at `q` that is zero exactly on a singular surface:
+/// det J for a square Jacobian (it changes sign across the surface), det J Jᵀ otherwise.
+fn singularity_measure(robot: &dyn Robot, q: &[f64]) -> f64 {
+    let jacobian: DMatrix<f64> = robot.chain().jacobian(q).expect("one value per joint");
+    if jacobian.ncols() == 6 {
+        jacobian.determinant()
+    } else {
+        (&jacobian * jacobian.transpose()).determinant()
+    }
+}
+
+/// `q` with joint `joint` moved to the singular value nearest its current value along the joint's
+/// range, if the range holds one: a sign change of the measure bisected to the last bit, or (for
+/// a measure that only touches zero) the smallest |measure| on the scan, refined by golden section.
+fn onto_singular_surface(robot: &dyn Robot, q: &[f64], joint: usize) -> Option<Vec<f64>> {
+    const SCAN: usize = 96;
+    let (lower, upper) = range(robot, joint);
+    let at = |value: f64| {
+        let mut moved = q.to_vec();
+        moved[joint] = value;
+        singularity_measure(robot, &moved)
+    };
+    let values: Vec<f64> = (0..=SCAN)
+        .map(|k| lower + (upper - lower) * k as f64 / SCAN as f64)
+        .collect();
+    let measures: Vec<f64> = values.iter().map(|&v| at(v)).collect();
+    let scale = measures.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+    let mut singular: Vec<f64> = Vec::new();
+    for k in 0..SCAN {
+        let (a, b) = (measures[k], measures[k + 1]);
+        if a == 0.0 {
+            singular.push(values[k]);
+        } else if a.signum() != b.signum() && b != 0.0 {
+            let (mut low, mut high, mut low_sign) = (values[k], values[k + 1], a.signum());
+            for _ in 0..80 {
+                let middle = 0.5 * (low + high);
+                if middle <= low || middle >= high {
+                    break;
+                }
+                let m = at(middle);
+                if m == 0.0 {
+                    (low, high) = (middle, middle);
+                    break;
+                }
+                if m.signum() == low_sign {
+                    low = middle;
+                    low_sign = m.signum();
+                } else {
+                    high = middle;
+                }
+            }
+            singular.push(0.5 * (low + high));
+        }
+    }
+    if singular.is_empty() && scale > 0.0 {
+        // No sign change: a touching zero, if the smallest |measure| is small against the largest.
+        let k = (0..=SCAN)
+            .min_by(|&a, &b| measures[a].abs().total_cmp(&measures[b].abs()))
+            .expect("a non-empty scan");
+        if measures[k].abs() < 1e-3 * scale {
+            let (mut a, mut b) = (values[k.saturating_sub(1)], values[(k + 1).min(SCAN)]);
+            let ratio = 0.5 * (5f64.sqrt() - 1.0);
+            for _ in 0..100 {
+                let (c, d) = (b - ratio * (b - a), a + ratio * (b - a));
+                if at(c).abs() < at(d).abs() {
+                    b = d;
+                } else {
+                    a = c;
+                }
+            }
+            singular.push(0.5 * (a + b));
+        }
+    }
+    // The singular value nearest the joint's current one.
+    let nearest = singular
+        .into_iter()
+        .min_by(|a, b| (a - q[joint]).abs().total_cmp(&(b - q[joint]).abs()))?;
+    let mut moved = q.to_vec();
+    moved[joint] = nearest;
+    Some(moved)
+}
+
+impl PoseSource {
+    /// The pose, and the joints it came from when forward kinematics of joints within the limits
+    /// made it (so that it is reachable).
+    fn build(&self, robot: &dyn Robot) -> (Isometry3<f64>, Option<Vec<f64>>) {
+        let forward = |q: &[f64]| robot.forward(q).expect("finite joints of the right count");
+        match self {
+            PoseSource::Joints(fractions) => {
+                let q = joints_from(robot, fractions);
+                (forward(&q), Some(q))
+            }
+            PoseSource::NearSingular {
+                joints,
+                joint,
+                exponent,
+                negative,
+            } => {
+                let q = joints_from(robot, joints);
+                let joint = usize::from(*joint) % robot.dof();
+                let Some(mut q) = onto_singular_surface(robot, &q, joint) else {
+                    return (forward(&q), Some(q));
+                };
+                let exponent = i32::from(*exponent % 17);
+                if exponent <= 15 {
+                    let epsilon = 10f64.powi(-exponent);
+                    q[joint] += if *negative { -epsilon } else { epsilon };
+                }
+                let (lower, upper) = range(robot, joint);
+                let inside = q[joint] >= lower && q[joint] <= upper;
+                (forward(&q), inside.then_some(q))
+            }
+            PoseSource::Raw {
+                position,
+                quaternion,
+            } => {
+                let [w, x, y, z] = *quaternion;
+                let pose = Isometry3::from_parts(
+                    Translation3::new(position[0], position[1], position[2]),
+                    UnitQuaternion::new_unchecked(Quaternion::new(w, x, y, z)),
+                );
+                (pose, None)
+            }
+            PoseSource::Far { joints, exponent } => {
+                let q = joints_from(robot, joints);
+                let mut pose = forward(&q);
+                pose.translation.vector *= 10f64.powi(i32::from(*exponent % 300));
+                (pose, None)
+            }
+        }
+    }
+}
+
+/// Checks the contract for one case.
+pub fn inverse(input: &Input) {
+    let robots = robots();
+    let robot = robots[usize::from(input.robot) % robots.len()].as_ref();
+    let (pose, source) = input.pose.build(robot);
+    let closed = robot.description().ik == IkMode::Closed;
+    match robot.inverse(&pose) {
+        Ok(solutions) => {
+            for q in &solutions {
+                check_solution(robot, q, &pose, "inverse");
+            }
+            if closed && source.is_some() {
+                assert!(
+                    !solutions.is_empty(),
+                    "{}: no solution of a reachable pose",
+                    robot.name()
+                );
+            }
+        }
+        Err(error) => {
+            check_error(&error);
+            assert!(
+                !(closed && source.is_some()),
+                "{}: a pose reached from joints within the limits ({source:?}) has no solution: \
+                 {error}",
+                robot.name()
+            );
+        }
+    }
+    let origin = source.clone().unwrap_or_else(|| vec![0.0; robot.dof()]);
+    let seed: Vec<f64> = match &input.seed {
+        Seed::Source => origin,
+        Seed::Offset(offset) => origin
+            .iter()
+            .zip(offset)
+            .map(|(q, o)| q + f64::from(*o) / 64.0)
+            .collect(),
+        Seed::Raw(values) => values[..robot.dof()].to_vec(),
+    };
+    let mut out = vec![0.0; robot.dof()];
+    match robot.inverse_nearest(&pose, &seed, &mut out) {
+        Ok(()) => check_solution(robot, &out, &pose, "inverse_nearest"),
+        Err(error) => check_error(&error),
+    }
+}
+
+/// A returned solution: finite, within the limits, reproducing the pose.
+fn check_solution(robot: &dyn Robot, q: &[f64], pose: &Isometry3<f64>, what: &str) {
+    let name = robot.name();
+    assert!(
+        q.iter().all(|v| v.is_finite()),
+        "{name} {what}: non-finite solution {q:?}"
+    );
+    for (j, joint) in robot.description().joints.iter().enumerate() {
+        if let Some(limits) = joint.limits {
+            assert!(
+                limits.contains(q[j], LIMIT_TOLERANCE),
+                "{name} {what}: joint {} = {} outside {limits:?}",
+                j + 1,
+                q[j]
+            );
+        }
+    }
+    let reached = robot
+        .forward(q)
+        .expect("a finite solution of the right length");
+    let (position, orientation) = dh_runtime::pose::pose_error(&reached, pose);
+    assert!(
+        position <= POSE_TOLERANCE && orientation <= POSE_TOLERANCE,
+        "{name} {what}: {q:?} misses the pose by {position:e} m, {orientation:e} rad"
+    );
+}
+
+/// A returned error: typed, its numbers not NaN.
+fn check_error(error: &RobotError) {
+    let RobotError::Ik(error) = error else {
+        // Wrong lengths and non-finite seeds are refused before solving: typed, nothing to check.
+        return;
+    };
+    let numbers: Vec<f64> = match error {
+        IkError::Unreachable { distance } => vec![*distance],
+        IkError::OutsideLimits {
+            value,
+            lower,
+            upper,
+            ..
+        } => vec![*value, *lower, *upper],
+        IkError::NoConvergence { residual, .. } => vec![*residual],
+        _ => Vec::new(),
+    };
+    assert!(
+        numbers.iter().all(|v| !v.is_nan()),
+        "an error with NaN in it: {error:?}"
+    );
+    let _ = error.to_string();
+}

@@ -1,0 +1,5 @@
+name: two links
+ik: none
+joints:
+  - { alpha: 0, a: 0, d: 0.5, theta: q1 }
+  - { alpha: q2, a: 0.4, d: 0, theta: 0 }

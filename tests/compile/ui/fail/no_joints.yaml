@@ -1,0 +1,3 @@
+name: nothing to move
+ik: none
+joints: []
