@@ -11,49 +11,15 @@ mod inverse_support;
 #[path = "../../robots/benches/peers/mod.rs"]
 mod peers;
 
-use std::f64::consts::TAU;
-
 use dh_runtime::ik::angles::equivalent_range;
-use dh_runtime::nalgebra::{Isometry3, Quaternion, Translation3, UnitQuaternion};
+use dh_runtime::nalgebra::{Isometry3, Translation3};
 use dh_runtime::rng::SplitMix64;
 use dh_runtime::{Chain, Description, InverseKinematics};
-use inverse_support::{load, random_joints};
+use inverse_support::{distinct_modulo_turns, load, random_joints, random_rotation};
 use peers::IkGeoPeer;
 use robots::{Kr210, Ur10e, Ur5};
 
 const POSES: usize = 10_000;
-
-fn random_rotation(rng: &mut SplitMix64) -> UnitQuaternion<f64> {
-    loop {
-        let q = Quaternion::new(
-            rng.uniform(-1.0, 1.0),
-            rng.uniform(-1.0, 1.0),
-            rng.uniform(-1.0, 1.0),
-            rng.uniform(-1.0, 1.0),
-        );
-        let norm = q.norm();
-        if norm > 0.1 && norm <= 1.0 {
-            return UnitQuaternion::new_normalize(q);
-        }
-    }
-}
-
-/// Solutions that are distinct modulo 2π (each joint compared on the circle within 1e-6 rad).
-fn distinct_modulo_turns(solutions: &[[f64; 6]]) -> usize {
-    let same = |a: &[f64; 6], b: &[f64; 6]| {
-        a.iter().zip(b).all(|(x, y)| {
-            let d = (x - y).rem_euclid(TAU);
-            d.min(TAU - d) < 1e-6
-        })
-    };
-    let mut kept: Vec<[f64; 6]> = Vec::new();
-    for q in solutions {
-        if !kept.iter().any(|k| same(k, q)) {
-            kept.push(*q);
-        }
-    }
-    kept.len()
-}
 
 fn compare<K: InverseKinematics<6>>(ours: &K, file: &str, seed: u64) {
     let description: Description = load(file);

@@ -1,6 +1,6 @@
 //! The kinematic tree of a URDF: which link is the base, which the tip, and the joints between them.
 
-use super::xml::Robot;
+use super::xml::{quoted, Robot};
 use crate::Diagnostic;
 
 /// The joints from `base` down to `tip`, as indices into [`Robot::joints`], base first.
@@ -32,7 +32,7 @@ fn find_path(robot: &Robot, base: Option<&str>, tip: Option<&str>) -> Result<Pat
             .with_label(format!("no `<link name=\"{name}\">` in this robot"));
         diagnostic = match crate::loader::suggest::closest(name, &links) {
             Some(close) => diagnostic.with_help(format!("did you mean `{close}`?")),
-            None => diagnostic.with_help(format!("the links are {}", list(&links))),
+            None => diagnostic.with_help(format!("the links are {}", quoted(&links))),
         };
         diagnostic
     };
@@ -59,7 +59,7 @@ fn find_path(robot: &Robot, base: Option<&str>, tip: Option<&str>) -> Result<Pat
                     .diagnostic(format!(
                         "the file has {} root links: {}",
                         several.len(),
-                        list(several)
+                        quoted(several)
                     ))
                     .with_help(
                         "name the base link (`--base LINK`, or `base = \"LINK\"` in the derive)",
@@ -86,7 +86,7 @@ fn find_path(robot: &Robot, base: Option<&str>, tip: Option<&str>) -> Result<Pat
                         .diagnostic(format!(
                             "the tree branches below `{base}`: it has {} leaves, {}",
                             several.len(),
-                            list(several)
+                            quoted(several)
                         ))
                         .with_label("which chain?")
                         .with_help(
@@ -108,7 +108,7 @@ fn find_path(robot: &Robot, base: Option<&str>, tip: Option<&str>) -> Result<Pat
                 ))
                 .with_help(format!(
                     "choose a tip in the subtree of `{base}` (its leaves are {})",
-                    list(&leaves_below(robot, &base))
+                    quoted(&leaves_below(robot, &base))
                 )));
         };
         joints.push(index);
@@ -142,14 +142,6 @@ pub(crate) fn leaves_below<'a>(robot: &'a Robot, base: &'a str) -> Vec<&'a str> 
     let order = |name: &str| robot.links.iter().position(|l| l.name == name);
     leaves.sort_by_key(|l| order(l));
     leaves
-}
-
-fn list(names: &[&str]) -> String {
-    names
-        .iter()
-        .map(|n| format!("`{n}`"))
-        .collect::<Vec<_>>()
-        .join(", ")
 }
 
 #[cfg(test)]

@@ -558,7 +558,8 @@ fn child_element<'a, 'input>(node: Node<'a, 'input>, name: &str) -> Option<Node<
     node.children().find(|n| n.has_tag_name(name))
 }
 
-fn quoted(names: &[&str]) -> String {
+/// The names in backquotes, comma-separated: how the errors list links, leaves and joint types.
+pub(super) fn quoted(names: &[&str]) -> String {
     names
         .iter()
         .map(|n| format!("`{n}`"))

@@ -20,11 +20,28 @@ pub(super) fn check_joints(q: &[f64], dof: usize) -> Result<(), RobotError> {
     }
 }
 
-fn to_array<const N: usize>(q: &[f64]) -> Result<[f64; N], RobotError> {
+/// `q` as an array, once [`check_joints`] accepts it.
+pub(super) fn to_array<const N: usize>(q: &[f64]) -> Result<[f64; N], RobotError> {
     check_joints(q, N)?;
     let mut array = [0.0; N];
     array.copy_from_slice(q);
     Ok(array)
+}
+
+/// The arguments of [`Robot::inverse_nearest`] checked: `current` as an array and `out` of the
+/// same length.
+pub(super) fn nearest_arguments<const N: usize>(
+    current: &[f64],
+    out: &[f64],
+) -> Result<[f64; N], RobotError> {
+    let current = to_array::<N>(current)?;
+    if out.len() != N {
+        return Err(RobotError::WrongJointCount {
+            expected: N,
+            found: out.len(),
+        });
+    }
+    Ok(current)
 }
 
 /// The texts a generated robot carries.
@@ -103,13 +120,7 @@ impl<const N: usize, K: InverseKinematics<N> + Send + Sync> Robot for Builtin<N,
         current: &[f64],
         out: &mut [f64],
     ) -> Result<(), RobotError> {
-        let current = to_array::<N>(current)?;
-        if out.len() != N {
-            return Err(RobotError::WrongJointCount {
-                expected: N,
-                found: out.len(),
-            });
-        }
+        let current = nearest_arguments::<N>(current, out)?;
         out.copy_from_slice(&self.kinematics.inverse_nearest(pose, &current)?);
         Ok(())
     }

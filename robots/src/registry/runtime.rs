@@ -9,7 +9,7 @@ use dh_runtime::nalgebra::Isometry3;
 use dh_runtime::urdf::{self, ImportOptions, Imported};
 use dh_runtime::{check, Chain, Description, FixedChain, IkMode, InverseKinematics};
 
-use super::builtin::check_joints;
+use super::builtin::{check_joints, nearest_arguments, to_array};
 use super::{Backends, ForwardCheck, InverseCheck, Robot, RobotError, WRIST_SINGULARITY};
 
 /// Which inverse kinematics answers for a robot described at run time: the one place the backend is
@@ -165,13 +165,6 @@ fn build(
     make(name, description, origin)
 }
 
-fn to_array<const N: usize>(q: &[f64]) -> Result<[f64; N], RobotError> {
-    check_joints(q, N)?;
-    let mut array = [0.0; N];
-    array.copy_from_slice(q);
-    Ok(array)
-}
-
 impl<const N: usize> Robot for Runtime<N> {
     fn name(&self) -> &str {
         &self.name
@@ -257,13 +250,7 @@ impl<const N: usize> Robot for Runtime<N> {
         current: &[f64],
         out: &mut [f64],
     ) -> Result<(), RobotError> {
-        let current = to_array::<N>(current)?;
-        if out.len() != N {
-            return Err(RobotError::WrongJointCount {
-                expected: N,
-                found: out.len(),
-            });
-        }
+        let current = nearest_arguments::<N>(current, out)?;
         match &self.closed {
             Some(closed) => out.copy_from_slice(&closed.inverse_nearest(pose, &six(&current)?)?),
             None => out.copy_from_slice(&self.chain.inverse_nearest(pose, &current)?),

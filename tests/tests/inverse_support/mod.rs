@@ -4,7 +4,9 @@
 
 #![allow(dead_code)]
 
-use dh_runtime::nalgebra::Isometry3;
+use std::f64::consts::TAU;
+
+use dh_runtime::nalgebra::{Isometry3, Quaternion, UnitQuaternion};
 use dh_runtime::rng::SplitMix64;
 use dh_runtime::{Description, InverseKinematics};
 
@@ -149,4 +151,37 @@ pub struct RoundTripReport {
     pub worst_angle: f64,
     /// Most solutions for one pose.
     pub most_solutions: usize,
+}
+
+/// A uniformly random rotation (rejection-sampled quaternion).
+pub fn random_rotation(rng: &mut SplitMix64) -> UnitQuaternion<f64> {
+    loop {
+        let q = Quaternion::new(
+            rng.uniform(-1.0, 1.0),
+            rng.uniform(-1.0, 1.0),
+            rng.uniform(-1.0, 1.0),
+            rng.uniform(-1.0, 1.0),
+        );
+        let norm = q.norm();
+        if norm > 0.1 && norm <= 1.0 {
+            return UnitQuaternion::new_normalize(q);
+        }
+    }
+}
+
+/// Solutions that are distinct modulo 2π (each joint compared on the circle within 1e-6 rad).
+pub fn distinct_modulo_turns(solutions: &[[f64; 6]]) -> usize {
+    let same = |a: &[f64; 6], b: &[f64; 6]| {
+        a.iter().zip(b).all(|(x, y)| {
+            let d = (x - y).rem_euclid(TAU);
+            d.min(TAU - d) < 1e-6
+        })
+    };
+    let mut kept: Vec<[f64; 6]> = Vec::new();
+    for q in solutions {
+        if !kept.iter().any(|k| same(k, q)) {
+            kept.push(*q);
+        }
+    }
+    kept.len()
 }
