@@ -65,6 +65,13 @@ pub enum IkError {
         /// Remaining pose error (position metres plus orientation radians).
         residual: f64,
     },
+    /// The request does not apply to this arm (e.g. the position-only inverse kinematics with the
+    /// wrist held, for an arm whose first three joints do not place a point of link 3).
+    #[error("not supported for this arm: {reason}")]
+    NotSupported {
+        /// What the request needs and the arm does not have.
+        reason: Cow<'static, str>,
+    },
     /// The joint vector given as `current` (or a seed) has the wrong values.
     #[error("invalid joint vector: {reason}")]
     InvalidJoints {

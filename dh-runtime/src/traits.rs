@@ -4,7 +4,7 @@
 
 use core::ops::Deref;
 
-use nalgebra::Isometry3;
+use nalgebra::{Isometry3, Point3};
 
 use crate::IkError;
 
@@ -39,4 +39,33 @@ pub trait InverseKinematics<const N: usize>: ForwardKinematics<N> {
         pose: &Isometry3<f64>,
         current: &[f64; N],
     ) -> Result<[f64; N], IkError>;
+}
+
+/// Position-only inverse kinematics of a 6-joint arm with its wrist held: joints 4–6 keep given
+/// values and joints 1–3 alone put the tool point (the origin of the tool frame) at a commanded
+/// position; the orientation is whatever that leaves. What a transport move needs when only the
+/// gripper's position matters. For a closed-form robot with a spherical wrist at the tool end this
+/// is closed form, from the plan's own position step; for other arms it is
+/// [`IkError::NotSupported`].
+pub trait InversePositionKinematics: ForwardKinematics<6> {
+    /// The solution set, held inline, no heap.
+    type PositionSolutions: Deref<Target = [[f64; 6]]> + core::fmt::Debug;
+
+    /// Every solution of joints 1–3 within their limits that puts the tool point at `position`
+    /// with joints 4–6 at `wrist`, as full joint vectors (`wrist` in the last three entries).
+    /// Joints that a singular position leaves free are 0.
+    fn inverse_position_with_wrist(
+        &self,
+        position: &Point3<f64>,
+        wrist: &[f64; 3],
+    ) -> Result<Self::PositionSolutions, IkError>;
+
+    /// The solution with joints 4–6 held at `current`'s that is closest to `current` (joint
+    /// distance, every joint weighted 1); `current` also supplies the joints a singular position
+    /// leaves free.
+    fn inverse_position_nearest(
+        &self,
+        position: &Point3<f64>,
+        current: &[f64; 6],
+    ) -> Result<[f64; 6], IkError>;
 }

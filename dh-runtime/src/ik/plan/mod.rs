@@ -27,6 +27,7 @@
 //! lexicographic order.
 
 mod families;
+mod position_only;
 mod sink;
 mod steps;
 
@@ -46,6 +47,7 @@ use alloc::borrow::Cow;
 use nalgebra::{Isometry3, Matrix3, Vector3};
 
 pub use families::{Branch, BranchSide, Family, Parallel, Spherical};
+pub use position_only::most_position_solutions;
 pub use sink::{Mode, VERIFY_ANGLE_TOLERANCE, VERIFY_POSITION_TOLERANCE};
 pub use steps::{
     half_turn, Angle, ArmBranch, Elbow, ElbowBranch, ParallelWrist, Position, Shoulder, Third,

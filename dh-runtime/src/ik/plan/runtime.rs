@@ -6,11 +6,12 @@ use alloc::borrow::Cow;
 use alloc::string::ToString;
 use alloc::vec::Vec;
 
-use nalgebra::Isometry3;
+use nalgebra::{Isometry3, Point3};
 
 use super::{most_solutions, Mode, NotClosedForm, Plan, MAX_SOLUTIONS};
 use crate::{
-    Chain, Description, FixedChain, ForwardKinematics, IkError, InverseKinematics, Solutions,
+    Chain, Description, FixedChain, ForwardKinematics, IkError, InverseKinematics,
+    InversePositionKinematics, Solutions,
 };
 
 /// A description's closed-form inverse kinematics, interpreted at run time.
@@ -88,6 +89,54 @@ impl ClosedForm {
             },
             |j| self.names[j].clone(),
         )
+    }
+
+    /// Every solution of joints 1–3 placing the tool point at `position` with joints 4–6 held at
+    /// `wrist` into `out` (see [`Plan::solve_position_into`]); `seed` supplies joints 1–3 where a
+    /// singular position leaves them free.
+    pub fn solve_position(
+        &self,
+        position: &Point3<f64>,
+        wrist: &[f64; 3],
+        seed: &[f64; 3],
+        out: &mut Solutions<6, MAX_SOLUTIONS>,
+    ) -> Result<(), IkError> {
+        out.clear();
+        let chain = &self.chain;
+        self.plan.solve_position_into(
+            position,
+            wrist,
+            seed,
+            out,
+            |q: &[f64; 6]| chain.forward(q).translation.vector,
+            |j| self.names[j].clone(),
+        )
+    }
+}
+
+impl InversePositionKinematics for ClosedForm {
+    type PositionSolutions = Solutions<6, MAX_SOLUTIONS>;
+
+    fn inverse_position_with_wrist(
+        &self,
+        position: &Point3<f64>,
+        wrist: &[f64; 3],
+    ) -> Result<Self::PositionSolutions, IkError> {
+        let mut out = Solutions::new();
+        self.solve_position(position, wrist, &[0.0; 3], &mut out)?;
+        Ok(out)
+    }
+
+    fn inverse_position_nearest(
+        &self,
+        position: &Point3<f64>,
+        current: &[f64; 6],
+    ) -> Result<[f64; 6], IkError> {
+        let [q1, q2, q3, q4, q5, q6] = *current;
+        let mut out = Solutions::new();
+        self.solve_position(position, &[q4, q5, q6], &[q1, q2, q3], &mut out)?;
+        out.nearest(current, &[1.0; 6])
+            .ok_or(IkError::Unreachable { distance: 0.0 })
     }
 }
 

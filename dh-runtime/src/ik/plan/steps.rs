@@ -513,6 +513,123 @@ impl Position {
         }
     }
 
+    /// The same step placing another point fixed to link 3, `point` at q1 = q2 = q3 = 0 (base
+    /// frame): the point-independent constants (axes, points on them, the upper arm) are kept, the
+    /// ones folded from the wrist centre are worked out again for `point`. What the position-only
+    /// inverse kinematics with the wrist held solves with (the tool point is then a point of link
+    /// 3); no allocation, a few dozen flops and one `atan2`.
+    #[inline]
+    pub fn placing(&self, point: &Vector3<f64>) -> Position {
+        match self {
+            Position::Parallel {
+                shoulder,
+                point2,
+                elbow,
+            } => {
+                let axis2 = vector(&elbow.axis2);
+                let upper_arm = vector(&elbow.upper_arm);
+                // P − p3 ⟂ axis 3 = (P − p2) ⟂ axis 2 + (p2 − p3) ⟂ axis 3 (the axes are parallel).
+                let relative = point - vector(point2);
+                let forearm = relative - axis2 * axis2.dot(&relative) + upper_arm;
+                let turned = (axis2 * elbow.parallel_sign).cross(&forearm);
+                let (u2, v2) = (forearm.norm_squared(), upper_arm.norm_squared());
+                let (u, v) = (math::sqrt(u2), math::sqrt(v2));
+                let (cos_k, sin_k) = (upper_arm.dot(&forearm), upper_arm.dot(&turned));
+                let elbow = Elbow {
+                    forearm: [forearm.x, forearm.y, forearm.z],
+                    forearm_turned: [turned.x, turned.y, turned.z],
+                    cos_coefficient: cos_k,
+                    sin_coefficient: sin_k,
+                    half_square_sum: 0.5 * (u2 + v2),
+                    r2: u2 * v2,
+                    reach: ((u - v).abs(), u + v),
+                    twice_phase: 2.0 * math::atan2(sin_k, cos_k),
+                    ..*elbow
+                };
+                let height = vector(&shoulder.normal).dot(&(point - vector(&shoulder.point)));
+                let height = if height.abs() < 1e-14 { 0.0 } else { height };
+                let shoulder = Shoulder {
+                    height,
+                    half_turn: shoulder.dot == 0.0 && height == 0.0,
+                    reach: elbow.reach.1 + (vector(point2) - vector(&shoulder.point)).norm(),
+                    ..*shoulder
+                };
+                Position::Parallel {
+                    shoulder,
+                    point2: *point2,
+                    elbow,
+                }
+            }
+            Position::Intersecting {
+                centre,
+                third,
+                reach,
+                ..
+            } => {
+                let from_centre = point - vector(centre);
+                let (third, reach) = match third {
+                    Third::Revolute {
+                        axis, centre: seen, ..
+                    } => {
+                        let (w3, seen) = (vector(axis), vector(seen));
+                        // P − p3 = (P − c) + (c − p3).
+                        let arm = from_centre + seen;
+                        let arm_across = arm - w3 * w3.dot(&arm);
+                        let cos_k = seen.dot(&arm_across);
+                        let sin_k = seen.dot(&w3.cross(&arm));
+                        let k0 = seen.dot(&w3) * w3.dot(&arm);
+                        let r2 = cos_k * cos_k + sin_k * sin_k;
+                        let base = arm.norm_squared() + seen.norm_squared() - 2.0 * k0;
+                        let r = math::sqrt(r2);
+                        let near_far = (
+                            math::sqrt((base - 2.0 * r).max(0.0)),
+                            math::sqrt(base + 2.0 * r),
+                        );
+                        (
+                            Third::Revolute {
+                                axis: *axis,
+                                arm: [arm.x, arm.y, arm.z],
+                                centre: [seen.x, seen.y, seen.z],
+                                cos_coefficient: cos_k,
+                                sin_coefficient: sin_k,
+                                offset: 0.5 * (arm.norm_squared() + seen.norm_squared()) - k0,
+                                r2,
+                                reach: near_far,
+                            },
+                            near_far.1,
+                        )
+                    }
+                    Third::Prismatic {
+                        direction, offset, ..
+                    } => {
+                        let v = vector(direction);
+                        let along = v.dot(&from_centre);
+                        // The reach was |P0 − c| plus the stroke: keep the stroke.
+                        let stroke = reach - vector(offset).norm();
+                        (
+                            Third::Prismatic {
+                                direction: *direction,
+                                offset: [from_centre.x, from_centre.y, from_centre.z],
+                                along,
+                                across2: (from_centre - v * along).norm_squared(),
+                            },
+                            from_centre.norm() + stroke,
+                        )
+                    }
+                };
+                let mut placed = *self;
+                if let Position::Intersecting {
+                    third: t, reach: r, ..
+                } = &mut placed
+                {
+                    *t = third;
+                    *r = reach;
+                }
+                placed
+            }
+        }
+    }
+
     /// `v` with the rotations of joints 1–3 of `arm` undone.
     #[inline(always)]
     pub fn undo(&self, arm: &ArmBranch, v: &Vector3<f64>) -> Vector3<f64> {
