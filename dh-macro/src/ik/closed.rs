@@ -9,7 +9,7 @@
 //! reversed chains, which joints have several 2π-equivalents) resolved. One algorithm, run by the
 //! generated code and by the macro's own self-check alike.
 
-use dh_runtime::ik::plan::{Family, Plan};
+use dh_runtime::ik::plan::{most_position_solutions, Family, Plan};
 use proc_macro2::TokenStream;
 use quote::quote;
 
@@ -55,6 +55,7 @@ pub fn emit(plan: &Plan, most: usize, ident: &syn::Ident, sin_cos_forward: bool)
         _ => TokenStream::new(),
     };
     let most_literal = proc_macro2::Literal::usize_unsuffixed(most);
+    let position = position_only(ident, most_position_solutions(plan));
     quote! {
         impl #ident {
             #[doc = #doc_plan]
@@ -188,6 +189,74 @@ pub fn emit(plan: &Plan, most: usize, ident: &syn::Ident, sin_cos_forward: bool)
                 current: &[f64; 6],
             ) -> ::core::result::Result<[f64; 6], ::dh_runtime::IkError> {
                 self.inverse_nearest_weighted(pose, current, &[1.0; 6])
+            }
+        }
+
+        #position
+    }
+}
+
+/// The position-only inverse kinematics with the wrist held, `InversePositionKinematics`: the
+/// plan's position step re-folded for the tool point (`Plan::solve_position_into`), verified by
+/// the generated forward kinematics. For a plan it does not apply to, the same call returns the
+/// runtime's typed error; `most` is the capacity of its solution set.
+fn position_only(ident: &syn::Ident, most: usize) -> TokenStream {
+    let most = proc_macro2::Literal::usize_unsuffixed(most);
+    quote! {
+        impl #ident {
+            /// The position-only solver with the wrist held at `wrist`, specialised to this arm:
+            /// every solution into `solutions` (which must be empty); `seed` supplies joints 1–3
+            /// where a singular position leaves them free.
+            #[inline(always)]
+            fn inverse_position_into(
+                position: &::dh_runtime::nalgebra::Point3<f64>,
+                wrist: &[f64; 3],
+                seed: &[f64; 3],
+                solutions: &mut ::dh_runtime::Solutions<6, #most>,
+            ) -> ::core::result::Result<(), ::dh_runtime::IkError> {
+                static PLAN: ::dh_runtime::__private::Plan = #ident::IK_PLAN;
+                PLAN.solve_position_into(
+                    position,
+                    wrist,
+                    seed,
+                    solutions,
+                    |q: &[f64; 6]| ::dh_runtime::ForwardKinematics::forward(&#ident, q).translation.vector,
+                    |joint| ::dh_runtime::__private::Cow::Borrowed(Self::JOINT_NAMES[joint]),
+                )
+            }
+        }
+
+        impl ::dh_runtime::InversePositionKinematics for #ident {
+            type PositionSolutions = ::dh_runtime::Solutions<6, #most>;
+
+            /// Every solution of joints 1–3 within their limits placing the tool point at
+            /// `position` with joints 4–6 held at `wrist`, in closed form (the IK plan's position
+            /// step, re-folded for the tool point), each checked by the generated forward
+            /// kinematics (1e-9 m).
+            #[inline]
+            fn inverse_position_with_wrist(
+                &self,
+                position: &::dh_runtime::nalgebra::Point3<f64>,
+                wrist: &[f64; 3],
+            ) -> ::core::result::Result<Self::PositionSolutions, ::dh_runtime::IkError> {
+                let mut solutions = ::dh_runtime::Solutions::new();
+                Self::inverse_position_into(position, wrist, &[0.0; 3], &mut solutions)?;
+                ::core::result::Result::Ok(solutions)
+            }
+
+            /// The solution with the wrist held at `current`'s nearest to `current`.
+            #[inline]
+            fn inverse_position_nearest(
+                &self,
+                position: &::dh_runtime::nalgebra::Point3<f64>,
+                current: &[f64; 6],
+            ) -> ::core::result::Result<[f64; 6], ::dh_runtime::IkError> {
+                let [q1, q2, q3, q4, q5, q6] = *current;
+                let mut solutions = ::dh_runtime::Solutions::<6, #most>::new();
+                Self::inverse_position_into(position, &[q4, q5, q6], &[q1, q2, q3], &mut solutions)?;
+                solutions
+                    .nearest(current, &[1.0; 6])
+                    .ok_or(::dh_runtime::IkError::Unreachable { distance: 0.0 })
             }
         }
     }

@@ -61,7 +61,9 @@ mod tests {
             )
             .unwrap_or_else(|e| panic!("{file}: {e:?}"));
             let file: syn::File = syn::parse2(tokens).unwrap();
-            assert_eq!(file.items.len(), 2);
+            // The solver's inherent items and `InverseKinematics`, the position-only ones and
+            // `InversePositionKinematics`.
+            assert_eq!(file.items.len(), 4);
         }
     }
 
