@@ -194,6 +194,18 @@ pub trait Robot: Send + Sync {
         out: &mut [f64],
     ) -> Result<(), RobotError>;
 
+    /// Writes into `out` the solution nearest to `current` that puts the tool point at `position`
+    /// with joints 4–6 held at `current`'s, moving joints 1–3 only (the position-only inverse
+    /// kinematics with the wrist held, see
+    /// [`InversePositionKinematics`](dh_runtime::InversePositionKinematics)); allocates nothing.
+    /// A robot it does not apply to answers [`IkError::NotSupported`].
+    fn inverse_position_nearest(
+        &self,
+        position: &Point3<f64>,
+        current: &[f64],
+        out: &mut [f64],
+    ) -> Result<(), RobotError>;
+
     /// What computes the kinematics.
     fn backends(&self) -> Backends;
 
@@ -291,6 +303,9 @@ pub trait Robot: Send + Sync {
 /// Adapts a generated robot type (`robots::Kr210`, …) to [`Robot`].
 macro_rules! generated {
     ($name:literal, $ty:ident, $n:literal, plan: $plan:expr, most: $most:expr) => {
+        generated!($name, $ty, $n, plan: $plan, most: $most, position: None)
+    };
+    ($name:literal, $ty:ident, $n:literal, plan: $plan:expr, most: $most:expr, position: $position:expr) => {
         Box::new(Builtin::<$n, crate::$ty> {
             name: $name,
             chain: Chain::new(&crate::$ty::DESCRIPTION),
@@ -298,6 +313,7 @@ macro_rules! generated {
             frames: |q| crate::$ty::frames(q).to_vec(),
             plan: $plan,
             most_solutions: $most,
+            position_nearest: $position,
             texts: Texts {
                 symbolic_text: crate::$ty::SYMBOLIC_TEXT,
                 symbolic_latex: crate::$ty::SYMBOLIC_LATEX,
@@ -310,7 +326,18 @@ macro_rules! generated {
 /// A closed-form robot's plan and bound.
 macro_rules! closed {
     ($name:literal, $ty:ident) => {
-        generated!($name, $ty, 6, plan: Some(crate::$ty::IK_PLAN), most: crate::$ty::MOST_SOLUTIONS)
+        generated!(
+            $name, $ty, 6,
+            plan: Some(crate::$ty::IK_PLAN),
+            most: crate::$ty::MOST_SOLUTIONS,
+            position: Some(|position, current| {
+                dh_runtime::InversePositionKinematics::inverse_position_nearest(
+                    &crate::$ty,
+                    position,
+                    current,
+                )
+            })
+        )
     };
 }
 

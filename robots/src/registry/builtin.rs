@@ -1,8 +1,8 @@
 //! [`Builtin`]: a generated `N`-joint robot adapted to [`Robot`].
 
 use dh_runtime::ik::Plan;
-use dh_runtime::nalgebra::Isometry3;
-use dh_runtime::{check, Chain, Description, IkMode, InverseKinematics};
+use dh_runtime::nalgebra::{Isometry3, Point3};
+use dh_runtime::{check, Chain, Description, IkError, IkMode, InverseKinematics};
 
 use super::{Backends, ForwardCheck, InverseCheck, Robot, RobotError, WRIST_SINGULARITY};
 
@@ -52,6 +52,9 @@ pub(super) struct Texts {
     pub(super) generated_source: &'static str,
 }
 
+/// A generated robot's position-only inverse kinematics with the wrist held (nearest to `current`).
+pub(super) type PositionNearest = fn(&Point3<f64>, &[f64; 6]) -> Result<[f64; 6], IkError>;
+
 /// An `N`-joint robot `K` with inverse kinematics, adapted to [`Robot`].
 pub(super) struct Builtin<const N: usize, K> {
     pub(super) name: &'static str,
@@ -60,6 +63,8 @@ pub(super) struct Builtin<const N: usize, K> {
     pub(super) frames: fn(&[f64; N]) -> Vec<Isometry3<f64>>,
     pub(super) plan: Option<Plan>,
     pub(super) most_solutions: usize,
+    /// `InversePositionKinematics::inverse_position_nearest` of a closed-form robot.
+    pub(super) position_nearest: Option<PositionNearest>,
     pub(super) texts: Texts,
 }
 
@@ -122,6 +127,30 @@ impl<const N: usize, K: InverseKinematics<N> + Send + Sync> Robot for Builtin<N,
     ) -> Result<(), RobotError> {
         let current = nearest_arguments::<N>(current, out)?;
         out.copy_from_slice(&self.kinematics.inverse_nearest(pose, &current)?);
+        Ok(())
+    }
+
+    fn inverse_position_nearest(
+        &self,
+        position: &Point3<f64>,
+        current: &[f64],
+        out: &mut [f64],
+    ) -> Result<(), RobotError> {
+        check_joints(current, N)?;
+        if out.len() != N {
+            return Err(RobotError::WrongJointCount {
+                expected: N,
+                found: out.len(),
+            });
+        }
+        let Some(solve) = self.position_nearest else {
+            return Err(RobotError::Ik(IkError::NotSupported {
+                reason: "the position-only inverse kinematics with the wrist held is closed form \
+                         only; this robot's inverse kinematics is numeric"
+                    .into(),
+            }));
+        };
+        out.copy_from_slice(&solve(position, &to_array::<6>(current)?)?);
         Ok(())
     }
 

@@ -5,9 +5,12 @@
 use std::path::Path;
 
 use dh_runtime::ik::plan::ClosedForm;
-use dh_runtime::nalgebra::Isometry3;
+use dh_runtime::nalgebra::{Isometry3, Point3};
 use dh_runtime::urdf::{self, ImportOptions, Imported};
-use dh_runtime::{check, Chain, Description, FixedChain, IkMode, InverseKinematics};
+use dh_runtime::{
+    check, Chain, Description, FixedChain, IkError, IkMode, InverseKinematics,
+    InversePositionKinematics,
+};
 
 use super::builtin::{check_joints, nearest_arguments, to_array};
 use super::{Backends, ForwardCheck, InverseCheck, Robot, RobotError, WRIST_SINGULARITY};
@@ -254,6 +257,34 @@ impl<const N: usize> Robot for Runtime<N> {
         match &self.closed {
             Some(closed) => out.copy_from_slice(&closed.inverse_nearest(pose, &six(&current)?)?),
             None => out.copy_from_slice(&self.chain.inverse_nearest(pose, &current)?),
+        }
+        Ok(())
+    }
+
+    fn inverse_position_nearest(
+        &self,
+        position: &Point3<f64>,
+        current: &[f64],
+        out: &mut [f64],
+    ) -> Result<(), RobotError> {
+        let current = to_array::<N>(current)?;
+        if out.len() != N {
+            return Err(RobotError::WrongJointCount {
+                expected: N,
+                found: out.len(),
+            });
+        }
+        match &self.closed {
+            Some(closed) => {
+                out.copy_from_slice(&closed.inverse_position_nearest(position, &six(&current)?)?)
+            }
+            None => {
+                return Err(RobotError::Ik(IkError::NotSupported {
+                    reason: "the position-only inverse kinematics with the wrist held is closed \
+                             form only; this description is answered by the numeric solver"
+                        .into(),
+                }))
+            }
         }
         Ok(())
     }
