@@ -1,12 +1,13 @@
 //! The generated closed-form solver allocates nothing: every solution set, the nearest solution,
-//! the wrist centre and the unreachable and outside-limits errors. A counting global allocator sees
+//! the wrist centre and the unreachable and outside-limits errors, and the position-only solver
+//! with the wrist held. A counting global allocator sees
 //! every allocation of this test binary, which therefore holds a single test.
 
 mod counting_allocator;
 
 use counting_allocator::allocations_during;
-use dh_runtime::nalgebra::Isometry3;
-use dh_runtime::{ForwardKinematics, IkError, InverseKinematics};
+use dh_runtime::nalgebra::{Isometry3, Point3};
+use dh_runtime::{ForwardKinematics, IkError, InverseKinematics, InversePositionKinematics};
 use robots::Kr210;
 
 #[test]
@@ -29,6 +30,10 @@ fn closed_form_solver_does_not_allocate() {
             let _ = std::hint::black_box(Kr210.inverse_nearest(pose, &seed));
             let _ = std::hint::black_box(Kr210.inverse_nearest_weighted(pose, &seed, &[2.0; 6]));
             std::hint::black_box(Kr210::wrist_centre(pose));
+            let position = Point3::from(pose.translation.vector);
+            let held = Kr210.inverse_position_with_wrist(&position, &[1.0, 0.7, -0.5]);
+            let _ = std::hint::black_box(held);
+            let _ = std::hint::black_box(Kr210.inverse_position_nearest(&position, &seed));
         }
     });
     assert_eq!(allocations, 0, "allocations in the closed-form solver");
