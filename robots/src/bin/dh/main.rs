@@ -55,6 +55,10 @@ enum Command {
         /// Print the summary of --runs as one JSON object.
         #[arg(long)]
         json: bool,
+        /// `hold`: also command only the gripper's position between the grasp and the drop, the
+        /// wrist held, and compare (naive first solution, inverse_nearest, wrist-hold).
+        #[arg(long, value_enum, default_value = "follow")]
+        wrist: demo::Wrist,
     },
     /// Forward kinematics: joint values to the tool pose.
     Fk {
@@ -198,11 +202,13 @@ fn run(command: Command) -> Result<ExitCode, CliError> {
             runs,
             seed,
             json,
+            wrist,
         } => demo::run(&demo::Options {
             out: &out,
             runs,
             seed,
             json,
+            wrist,
         }),
         Command::Fk {
             robot,

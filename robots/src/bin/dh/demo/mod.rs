@@ -12,6 +12,27 @@ use std::process::ExitCode;
 use robots::registry;
 
 use crate::error::CliError;
+use solve::Strategy;
+
+/// What the wrist does between the poses whose orientation matters.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+pub enum Wrist {
+    /// Every pose is commanded in full: the wrist follows the planner's orientation throughout.
+    Follow,
+    /// Also solve the task commanding only the gripper's position away from the grasp and the
+    /// drop, the wrist held (a third strategy in every table).
+    Hold,
+}
+
+impl Wrist {
+    /// The strategies the demo compares.
+    pub fn strategies(self) -> &'static [Strategy] {
+        match self {
+            Wrist::Follow => &[Strategy::Nearest, Strategy::First],
+            Wrist::Hold => &[Strategy::Nearest, Strategy::First, Strategy::WristHold],
+        }
+    }
+}
 
 /// What `dh demo` was asked for.
 pub struct Options<'a> {
@@ -23,6 +44,8 @@ pub struct Options<'a> {
     pub seed: u64,
     /// Print the multi-run summary as JSON.
     pub json: bool,
+    /// What the wrist does between the grasp and the drop.
+    pub wrist: Wrist,
 }
 
 /// Runs the demo.
@@ -36,8 +59,16 @@ pub fn run(options: &Options<'_>) -> Result<ExitCode, CliError> {
             robot.as_ref(),
             trajectory::SHELF_SLOTS[trajectory::MIDDLE_SLOT],
             options.out,
+            options.wrist,
         ),
         Some(0) => Err(CliError::Usage("`--runs` must be at least 1".into())),
-        Some(n) => runs::run(robot.as_ref(), n, options.seed, options.out, options.json),
+        Some(n) => runs::run(
+            robot.as_ref(),
+            n,
+            options.seed,
+            options.out,
+            options.json,
+            options.wrist.strategies(),
+        ),
     }
 }

@@ -5,7 +5,8 @@
 //! Slots are drawn in shuffled rounds of nine (each round a seeded permutation of the slots), so
 //! that every slot is covered once `N ≥ 9` and no slot runs more than once more than another.
 //! Each run starts with the arm at its start pose (the zero configuration), as the simulator resets
-//! it, and is solved by every strategy of [`STRATEGIES`].
+//! it, and is solved by every strategy compared (`inverse_nearest`, the naive first solution and,
+//! with `--wrist hold`, the wrist-hold transport).
 
 use std::fmt::Write as _;
 use std::path::Path;
@@ -23,22 +24,24 @@ use crate::error::CliError;
 use crate::output::{self, out, outln};
 use crate::plot::{self, SlotCell};
 
-/// The strategies every run is solved with, in table order.
-pub const STRATEGIES: [Strategy; 2] = [Strategy::Nearest, Strategy::First];
-
 /// One run: its slot and its trajectory solved by each strategy.
 struct Run {
     /// 0-based index into [`SHELF_SLOTS`].
     slot: usize,
     /// Poses in the trajectory.
     poses: usize,
-    /// One trace per entry of [`STRATEGIES`].
+    /// The strategies compared, in table order (`Nearest` first).
+    strategies: &'static [Strategy],
+    /// One trace per entry of `strategies`.
     traces: Vec<Trace>,
+    /// The indices of the grasp and the drop poses.
+    grasp_and_drop: [usize; 2],
 }
 
 impl Run {
     fn trace(&self, strategy: Strategy) -> &Trace {
-        let index = STRATEGIES
+        let index = self
+            .strategies
             .iter()
             .position(|s| *s == strategy)
             .expect("every strategy is solved");
@@ -73,20 +76,24 @@ pub fn run(
     seed: u64,
     out: &Path,
     json: bool,
+    strategies: &'static [Strategy],
 ) -> Result<ExitCode, CliError> {
     let started = Instant::now();
     let start = vec![0.0; robot.dof()];
     let mut results = Vec::with_capacity(runs);
     for slot in slot_schedule(runs, seed) {
         let waypoints = trajectory::pick_and_place(SHELF_SLOTS[slot]);
-        let traces = STRATEGIES
+        let traces = strategies
             .iter()
             .map(|&strategy| solve::solve(robot, &waypoints, strategy, &start))
             .collect::<Result<Vec<_>, _>>()?;
+        let [_, (_, grasp), _, (_, drop)] = trajectory::snapshots(&waypoints);
         results.push(Run {
             slot,
             poses: waypoints.len(),
+            strategies,
             traces,
+            grasp_and_drop: [grasp, drop],
         });
     }
     let wall = started.elapsed();
@@ -96,12 +103,17 @@ pub fn run(
     let svg_path = out.join("runs.svg");
     std::fs::write(&csv_path, runs_csv(robot, &results, &start))
         .map_err(|e| CliError::io(&csv_path, e))?;
-    draw_runs(&results, &svg_path)?;
+    draw_runs(&results, strategies, &svg_path)?;
 
     if json {
-        output::print_json(&summary_json(robot, &results, &start, seed, wall));
+        output::print_json(&summary_json(
+            robot, &results, &start, seed, wall, strategies,
+        ));
     } else {
-        out!("{}", summary(robot, &results, &start, seed, wall));
+        out!(
+            "{}",
+            summary(robot, &results, &start, seed, wall, strategies)
+        );
         outln!("wrote {} and {}", csv_path.display(), svg_path.display());
     }
     let failures: Vec<String> = results
@@ -160,7 +172,44 @@ fn times(results: &[Run], strategy: Strategy) -> (f64, f64) {
     (all.get(all.len() / 2).copied().unwrap_or(0.0), mean)
 }
 
-fn summary(robot: &dyn Robot, results: &[Run], start: &[f64], seed: u64, wall: Duration) -> String {
+/// The wrist-hold strategy's goals over all runs: the worst distance of the gripper from its
+/// commanded position at any pose, and the worst orientation error at the grasp and at the drop.
+fn hold_goals(results: &[Run]) -> (f64, f64, f64) {
+    let mut worst = (0.0f64, 0.0f64, 0.0f64);
+    for run in results {
+        let trace = run.trace(Strategy::WristHold);
+        let [grasp, drop] = run.grasp_and_drop;
+        worst.0 = worst.0.max(trace.worst(|s| s.position_error));
+        worst.1 = worst.1.max(trace.steps[grasp].orientation_error);
+        worst.2 = worst.2.max(trace.steps[drop].orientation_error);
+    }
+    worst
+}
+
+/// The least wrist travel (joints 4–6, rad) that reaches the wrist-hold strategy's own grasp and
+/// drop configurations, summed over the runs: each joint straight from the start to the grasp and
+/// from there to the drop. What no strategy reaching those two configurations can go below.
+fn direct_wrist_travel(results: &[Run], start: &[f64]) -> f64 {
+    let mut total = 0.0;
+    for run in results {
+        let trace = run.trace(Strategy::WristHold);
+        let [grasp, drop] = run.grasp_and_drop;
+        let (g, d) = (&trace.steps[grasp].joints, &trace.steps[drop].joints);
+        total += (3..6)
+            .map(|j| (g[j] - start[j]).abs() + (d[j] - g[j]).abs())
+            .sum::<f64>();
+    }
+    total
+}
+
+fn summary(
+    robot: &dyn Robot,
+    results: &[Run],
+    start: &[f64],
+    seed: u64,
+    wall: Duration,
+    strategies: &[Strategy],
+) -> String {
     let mut text = String::new();
     let poses: usize = results.iter().map(|r| r.poses).sum();
     let _ = writeln!(
@@ -169,7 +218,11 @@ fn summary(robot: &dyn Robot, results: &[Run], start: &[f64], seed: u64, wall: D
          {:.2} s in all",
         robot.description().name,
         results.len(),
-        STRATEGIES.map(|s| s.name()).join(" and "),
+        strategies
+            .iter()
+            .map(|s| s.name())
+            .collect::<Vec<_>>()
+            .join(", "),
         wall.as_secs_f64()
     );
     let _ = writeln!(
@@ -226,16 +279,16 @@ fn summary(robot: &dyn Robot, results: &[Run], start: &[f64], seed: u64, wall: D
         output::sci(orientation),
         output::sci(wrist)
     );
-    for strategy in STRATEGIES {
+    for &strategy in strategies {
         let (median, mean) = times(results, strategy);
         let _ = writeln!(
             text,
-            "time per pose, {:<8} median {median:.2} µs, mean {mean:.2} µs",
+            "time per pose, {:<10} median {median:.2} µs, mean {mean:.2} µs",
             strategy.name()
         );
     }
 
-    let travel: Vec<Vec<f64>> = STRATEGIES
+    let travel: Vec<Vec<f64>> = strategies
         .iter()
         .map(|&s| total_travel(results, s, start))
         .collect();
@@ -244,18 +297,23 @@ fn summary(robot: &dyn Robot, results: &[Run], start: &[f64], seed: u64, wall: D
         "\njoint travel over all runs (rad), each run from the start configuration"
     );
     let mut header = format!("{:<10}", "joint");
-    for strategy in STRATEGIES {
+    for strategy in strategies {
         let _ = write!(header, " {:>12}", strategy.name());
     }
-    let _ = writeln!(text, "{header} {:>14}", "first/nearest");
-    let nearest = &travel[0];
-    let first = &travel[1];
+    // Every other strategy against inverse_nearest (the first column).
+    for strategy in &strategies[1..] {
+        let _ = write!(header, " {:>19}", format!("{}/nearest", strategy.name()));
+    }
+    let _ = writeln!(text, "{header}");
     let mut row = |label: &str, pick: &dyn Fn(&[f64]) -> f64| {
         let mut line = format!("{label:<10}");
         for t in &travel {
             let _ = write!(line, " {:>12.3}", pick(t));
         }
-        let _ = writeln!(text, "{line} {:>14}", ratio(pick(first), pick(nearest)));
+        for t in &travel[1..] {
+            let _ = write!(line, " {:>19}", ratio(pick(t), pick(&travel[0])));
+        }
+        let _ = writeln!(text, "{line}");
     };
     for (j, name) in robot.joint_names().iter().enumerate() {
         row(name, &|t| t[j]);
@@ -263,6 +321,28 @@ fn summary(robot: &dyn Robot, results: &[Run], start: &[f64], seed: u64, wall: D
     row("all", &|t| t.iter().sum());
     if robot.dof() == 6 {
         row("wrist 4-6", &|t| t[3..6].iter().sum());
+    }
+    if let Some(hold) = strategies.iter().position(|s| *s == Strategy::WristHold) {
+        let wrist = |t: &[f64]| t[3..6].iter().sum::<f64>();
+        let share = wrist(&travel[hold]) / wrist(&travel[0]).max(f64::MIN_POSITIVE);
+        let (path, grasp, drop) = hold_goals(results);
+        let _ = writeln!(
+            text,
+            "\nwrist-hold: wrist travel {:.1}% of inverse_nearest's (goal at most 25%); gripper \
+             within {} m of its commanded path (goal 1e-12); orientation error at the grasp {} rad, \
+             at the drop {} rad",
+            100.0 * share,
+            output::sci(path),
+            output::sci(grasp),
+            output::sci(drop)
+        );
+        let _ = writeln!(
+            text,
+            "the wrist configurations the grasp and the drop need, joint by joint straight from the \
+             start to the grasp to the drop: {:.3} rad ({:.1}% of inverse_nearest's wrist travel)",
+            direct_wrist_travel(results, start),
+            100.0 * direct_wrist_travel(results, start) / wrist(&travel[0]).max(f64::MIN_POSITIVE)
+        );
     }
     text
 }
@@ -273,13 +353,14 @@ fn summary_json(
     start: &[f64],
     seed: u64,
     wall: Duration,
+    strategies: &[Strategy],
 ) -> Value {
     let names = robot.joint_names();
     let (position, orientation, wrist) = worst_of(results.iter().flat_map(|r| r.traces.iter()));
     let mut failures = Map::new();
     let mut travel = Map::new();
     let mut time = Map::new();
-    for strategy in STRATEGIES {
+    for &strategy in strategies {
         failures.insert(
             strategy.name().into(),
             json!(results
@@ -312,8 +393,19 @@ fn summary_json(
             })
         })
         .collect();
+    let wrist_hold = strategies.contains(&Strategy::WristHold).then(|| {
+        let (path, grasp, drop) = hold_goals(results);
+        json!({
+            "direct_wrist_travel": direct_wrist_travel(results, start),
+            "worst_path_position": path,
+            "worst_grasp_orientation": grasp,
+            "worst_drop_orientation": drop,
+        })
+    });
     json!({
         "robot": robot.name(),
+        "strategies": strategies.iter().map(|s| s.name()).collect::<Vec<_>>(),
+        "wrist_hold": wrist_hold,
         "runs": results.len(),
         "seed": seed,
         "poses": results.iter().map(|r| r.poses).sum::<usize>(),
@@ -331,6 +423,7 @@ fn summary_json(
 }
 
 fn runs_csv(robot: &dyn Robot, results: &[Run], start: &[f64]) -> String {
+    let strategies = results.first().map_or(&[][..], |r| r.strategies);
     let names = robot.joint_names();
     let mut table = output::CsvTable::new();
     let mut header: Vec<String> = [
@@ -348,7 +441,7 @@ fn runs_csv(robot: &dyn Robot, results: &[Run], start: &[f64]) -> String {
     ]
     .map(String::from)
     .to_vec();
-    for strategy in STRATEGIES {
+    for strategy in strategies {
         header.extend(
             names
                 .iter()
@@ -385,7 +478,7 @@ fn runs_csv(robot: &dyn Robot, results: &[Run], start: &[f64]) -> String {
     table.into_string()
 }
 
-fn draw_runs(results: &[Run], path: &Path) -> Result<(), CliError> {
+fn draw_runs(results: &[Run], strategies: &[Strategy], path: &Path) -> Result<(), CliError> {
     let cells: Vec<SlotCell> = SHELF_SLOTS
         .iter()
         .enumerate()
@@ -401,7 +494,7 @@ fn draw_runs(results: &[Run], path: &Path) -> Result<(), CliError> {
             }
         })
         .collect();
-    let per_run: Vec<(&str, Vec<f64>)> = STRATEGIES
+    let per_run: Vec<(&str, Vec<f64>)> = strategies
         .iter()
         .map(|&s| {
             (

@@ -22,16 +22,31 @@ use robots::registry::Robot;
 
 use super::solve::{self, Strategy, Trace};
 use super::trajectory::{self, Stage, Waypoint};
+use super::Wrist;
 use crate::error::CliError;
 use crate::output::{self, out, outln};
 use crate::plot::{self, ArmSnapshot, JointPanel};
 
 /// Runs the demo for the target at `slot` and writes its files into `out`.
-pub fn run(robot: &dyn Robot, slot: [f64; 3], out: &Path) -> Result<ExitCode, CliError> {
+pub fn run(
+    robot: &dyn Robot,
+    slot: [f64; 3],
+    out: &Path,
+    wrist: Wrist,
+) -> Result<ExitCode, CliError> {
     let waypoints = trajectory::pick_and_place(slot);
     let start = vec![0.0; robot.dof()];
     let nearest = solve::solve(robot, &waypoints, Strategy::Nearest, &start)?;
     let first = solve::solve(robot, &waypoints, Strategy::First, &start)?;
+    let hold = match wrist {
+        Wrist::Hold => Some(solve::solve(
+            robot,
+            &waypoints,
+            Strategy::WristHold,
+            &start,
+        )?),
+        Wrist::Follow => None,
+    };
 
     std::fs::create_dir_all(out).map_err(|e| CliError::io(out, e))?;
     let csv_path = out.join("trajectory.csv");
@@ -39,13 +54,23 @@ pub fn run(robot: &dyn Robot, slot: [f64; 3], out: &Path) -> Result<ExitCode, Cl
     let arm_path = out.join("arm.svg");
     std::fs::write(
         &csv_path,
-        trajectory_csv(robot, &waypoints, &nearest, &first),
+        trajectory_csv(robot, &waypoints, &nearest, &first, hold.as_ref()),
     )
     .map_err(|e| CliError::io(&csv_path, e))?;
-    draw_joints(robot, &waypoints, &nearest, &first, &joints_path)?;
+    draw_joints(
+        robot,
+        &waypoints,
+        &nearest,
+        &first,
+        hold.as_ref(),
+        &joints_path,
+    )?;
     draw_arm(robot, &waypoints, &nearest, slot, &arm_path)?;
 
-    out!("{}", summary(robot, &waypoints, &nearest, &first));
+    out!(
+        "{}",
+        summary(robot, &waypoints, &nearest, &first, hold.as_ref())
+    );
     outln!(
         "wrote {}, {} and {}",
         csv_path.display(),
@@ -56,6 +81,7 @@ pub fn run(robot: &dyn Robot, slot: [f64; 3], out: &Path) -> Result<ExitCode, Cl
         .failures
         .iter()
         .chain(&first.failures)
+        .chain(hold.iter().flat_map(|h| &h.failures))
         .map(|(_, why)| why)
         .collect();
     if !failures.is_empty() {
@@ -71,7 +97,13 @@ pub fn run(robot: &dyn Robot, slot: [f64; 3], out: &Path) -> Result<ExitCode, Cl
     Ok(ExitCode::SUCCESS)
 }
 
-fn summary(robot: &dyn Robot, waypoints: &[Waypoint], nearest: &Trace, first: &Trace) -> String {
+fn summary(
+    robot: &dyn Robot,
+    waypoints: &[Waypoint],
+    nearest: &Trace,
+    first: &Trace,
+    hold: Option<&Trace>,
+) -> String {
     let dof = robot.dof();
     let mut text = String::new();
     let _ = writeln!(
@@ -204,7 +236,58 @@ fn summary(robot: &dyn Robot, waypoints: &[Waypoint], nearest: &Trace, first: &T
             }
         );
     }
+    if let Some(hold) = hold {
+        three_way(&mut text, robot, waypoints, nearest, first, hold);
+    }
     text
+}
+
+/// The travel table of the three strategies and the wrist-hold goals.
+fn three_way(
+    text: &mut String,
+    robot: &dyn Robot,
+    waypoints: &[Waypoint],
+    nearest: &Trace,
+    first: &Trace,
+    hold: &Trace,
+) {
+    let dof = robot.dof();
+    let start = vec![0.0; dof];
+    let travel = [first, nearest, hold].map(|t| t.travel(&start).0);
+    let _ = writeln!(
+        text,
+        "\njoint travel (rad): the first solution, inverse_nearest, and wrist-hold (position only \
+         between the grasp and the drop, the wrist held)"
+    );
+    let _ = writeln!(
+        text,
+        "{:<10} {:>10} {:>10} {:>11} {:>18}",
+        "joint", "first", "nearest", "wrist-hold", "wrist-hold/nearest"
+    );
+    let mut row = |label: &str, pick: &dyn Fn(&[f64]) -> f64| {
+        let [f, n, h] = [&travel[0], &travel[1], &travel[2]].map(|t| pick(t));
+        let _ = writeln!(
+            text,
+            "{label:<10} {f:>10.3} {n:>10.3} {h:>11.3} {:>18}",
+            ratio(h, n)
+        );
+    };
+    for (j, name) in robot.joint_names().iter().enumerate() {
+        row(name, &|t| t[j]);
+    }
+    row("all", &|t| t.iter().sum());
+    if dof == 6 {
+        row("wrist 4-6", &|t| t[3..6].iter().sum());
+    }
+    let [_, (_, grasp), _, (_, drop)] = trajectory::snapshots(waypoints);
+    let _ = writeln!(
+        text,
+        "wrist-hold: gripper within {} m of its commanded path; orientation error at the grasp {} \
+         rad, at the drop {} rad",
+        output::sci(hold.worst(|s| s.position_error)),
+        output::sci(hold.steps[grasp].orientation_error),
+        output::sci(hold.steps[drop].orientation_error)
+    );
 }
 
 /// The pose (index ≥ 1) where the trace moved one joint furthest, and that step.
@@ -240,6 +323,7 @@ fn trajectory_csv(
     waypoints: &[Waypoint],
     nearest: &Trace,
     first: &Trace,
+    hold: Option<&Trace>,
 ) -> String {
     let names = robot.joint_names();
     let mut table = output::CsvTable::new();
@@ -251,6 +335,9 @@ fn trajectory_csv(
     header.extend(names.iter().map(|name| name.to_string()));
     header.extend(["position_error", "orientation_error", "wrist_centre_error"].map(String::from));
     header.extend(names.iter().map(|name| format!("first_{name}")));
+    if hold.is_some() {
+        header.extend(names.iter().map(|name| format!("wrist_hold_{name}")));
+    }
     table.row(&header);
     for (i, ((w, s), f)) in waypoints
         .iter()
@@ -272,6 +359,9 @@ fn trajectory_csv(
             [s.position_error, s.orientation_error, s.wrist_error].map(|e| format!("{e:e}")),
         );
         row.extend(f.joints.iter().map(|v| output::csv_number(*v)));
+        if let Some(hold) = hold {
+            row.extend(hold.steps[i].joints.iter().map(|v| output::csv_number(*v)));
+        }
         table.row(&row);
     }
     table.into_string()
@@ -282,6 +372,7 @@ fn draw_joints(
     waypoints: &[Waypoint],
     nearest: &Trace,
     first: &Trace,
+    hold: Option<&Trace>,
     path: &Path,
 ) -> Result<(), CliError> {
     let times: Vec<f64> = waypoints.iter().map(|w| w.time).collect();
@@ -296,22 +387,25 @@ fn draw_joints(
     }
     let joints =
         |trace: &Trace| -> Vec<Vec<f64>> { trace.steps.iter().map(|s| s.joints.clone()).collect() };
-    plot::joints_svg(
-        path,
-        &robot.joint_names(),
-        &times,
-        &stages,
-        &[
-            JointPanel {
-                title: "KR210 pick and place: inverse_nearest from the previous joints",
-                joints: &joints(nearest),
-            },
-            JointPanel {
-                title: "the same poses, first solution of each (what a naive IK service returns)",
-                joints: &joints(first),
-            },
-        ],
-    )
+    let (nearest, first) = (joints(nearest), joints(first));
+    let held = hold.map(joints);
+    let mut panels = vec![
+        JointPanel {
+            title: "KR210 pick and place: inverse_nearest from the previous joints",
+            joints: &nearest,
+        },
+        JointPanel {
+            title: "the same poses, first solution of each (what a naive IK service returns)",
+            joints: &first,
+        },
+    ];
+    if let Some(held) = &held {
+        panels.push(JointPanel {
+            title: "wrist-hold: the position only between the grasp and the drop, the wrist held",
+            joints: held,
+        });
+    }
+    plot::joints_svg(path, &robot.joint_names(), &times, &stages, &panels)
 }
 
 fn draw_arm(

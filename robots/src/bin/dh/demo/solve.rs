@@ -1,9 +1,18 @@
 //! Solving a trajectory pose by pose the way an IK service would, with one of the strategies the
-//! demo compares, measuring every answer: forward kinematics of the joints against the requested
+//! demo compares, measuring every answer: forward kinematics of the joints against the commanded
 //! pose (end effector) and against its wrist centre, and the time of each call.
+//!
+//! The wrist-hold strategy commands what the task needs: away from the [oriented
+//! segments](super::trajectory::ORIENTED_SEGMENTS) the gripper's position only, solved by the
+//! position-only IK with the wrist held (joints 1–3 move, 4–6 stay); on them the full pose, by
+//! `inverse_nearest`. The final approach (the first oriented segment after free ones: "reach in",
+//! "lower and tilt") blends the orientation from the one the held wrist left, at its first pose,
+//! to the planner's at its end, with the segment's own minimum-jerk progress, so that the wrist
+//! turns smoothly there and the planner's orientation is met exactly at the grasp and the drop.
 
 use std::time::{Duration, Instant};
 
+use dh_runtime::nalgebra::{Isometry3, Point3, UnitQuaternion};
 use robots::registry::{Robot, RobotError};
 
 use super::trajectory::Waypoint;
@@ -15,6 +24,8 @@ pub enum Strategy {
     Nearest,
     /// The first solution of `inverse`: what a naive IK service returns.
     First,
+    /// The position only away from the oriented segments, the wrist held (see the module docs).
+    WristHold,
 }
 
 impl Strategy {
@@ -23,6 +34,7 @@ impl Strategy {
         match self {
             Strategy::Nearest => "nearest",
             Strategy::First => "first",
+            Strategy::WristHold => "wrist-hold",
         }
     }
 }
@@ -32,12 +44,13 @@ impl Strategy {
 pub struct Step {
     /// The joints after the pose (the previous ones if it failed).
     pub joints: Vec<f64>,
-    /// Distance of the end effector from the requested position, metres.
+    /// Distance of the end effector from the commanded position, metres.
     pub position_error: f64,
-    /// Angle between the reached and the requested orientation, radians.
+    /// Angle between the reached and the commanded orientation, radians (NaN where only the
+    /// position was commanded).
     pub orientation_error: f64,
-    /// Distance of the reached wrist centre from the requested pose's, metres (NaN for an arm
-    /// without a spherical wrist).
+    /// Distance of the reached wrist centre from the commanded pose's, metres (NaN for an arm
+    /// without a spherical wrist, or where only the position was commanded).
     pub wrist_error: f64,
     /// Wall-clock time of the IK call.
     pub time: Duration,
@@ -111,12 +124,39 @@ pub fn solve(
     if let Some(first) = waypoints.first() {
         let _ = robot.inverse_nearest(&first.pose, &current, &mut answer);
         let _ = robot.inverse(&first.pose);
+        let position = Point3::from(first.pose.translation.vector);
+        let _ = robot.inverse_position_nearest(&position, &current, &mut answer);
     }
+    // Wrist-hold: the orientation the final approach blends from, and the planner's at its end.
+    let mut blend: Option<(&str, UnitQuaternion<f64>, UnitQuaternion<f64>)> = None;
     for (i, waypoint) in waypoints.iter().enumerate() {
+        let commanded = match strategy {
+            Strategy::WristHold if !waypoint.oriented => None,
+            Strategy::WristHold => {
+                let entering = i > 0 && !waypoints[i - 1].oriented;
+                if entering {
+                    let end = waypoints[i..]
+                        .iter()
+                        .take_while(|w| w.segment == waypoint.segment)
+                        .last()
+                        .map_or(waypoint.pose.rotation, |w| w.pose.rotation);
+                    blend = Some((waypoint.segment, robot.forward(&current)?.rotation, end));
+                }
+                Some(match blend {
+                    Some((segment, from, to))
+                        if segment == waypoint.segment && waypoint.progress < 1.0 =>
+                    {
+                        let rotation = from.try_slerp(&to, waypoint.progress, 1e-12).unwrap_or(to);
+                        Isometry3::from_parts(waypoint.pose.translation, rotation)
+                    }
+                    _ => waypoint.pose,
+                })
+            }
+            _ => Some(waypoint.pose),
+        };
         let started = Instant::now();
-        let result = match strategy {
-            Strategy::Nearest => robot.inverse_nearest(&waypoint.pose, &current, &mut answer),
-            Strategy::First => robot.inverse(&waypoint.pose).and_then(|all| {
+        let result = match (strategy, &commanded) {
+            (Strategy::First, Some(pose)) => robot.inverse(pose).and_then(|all| {
                 let first =
                     all.first()
                         .ok_or(RobotError::Ik(dh_runtime::IkError::Unreachable {
@@ -125,6 +165,12 @@ pub fn solve(
                 answer.copy_from_slice(first);
                 Ok(())
             }),
+            (_, Some(pose)) => robot.inverse_nearest(pose, &current, &mut answer),
+            (_, None) => robot.inverse_position_nearest(
+                &Point3::from(waypoint.pose.translation.vector),
+                &current,
+                &mut answer,
+            ),
         };
         let time = started.elapsed();
         match result {
@@ -133,14 +179,21 @@ pub fn solve(
                 .failures
                 .push((i, format!("pose {i} ({}): {e}", waypoint.segment))),
         }
-        let (position_error, orientation_error) =
-            dh_runtime::pose::pose_error(&robot.forward(&current)?, &waypoint.pose);
-        let wrist_error = match (
-            robot.wrist_centre_at(&current)?,
-            robot.wrist_centre(&waypoint.pose),
-        ) {
-            (Some(reached), Some(wanted)) => (reached - wanted).norm(),
-            _ => f64::NAN,
+        let reached = robot.forward(&current)?;
+        let (position_error, orientation_error, wrist_error) = match &commanded {
+            Some(pose) => {
+                let (position, orientation) = dh_runtime::pose::pose_error(&reached, pose);
+                let wrist = match (robot.wrist_centre(&reached), robot.wrist_centre(pose)) {
+                    (Some(reached), Some(wanted)) => (reached - wanted).norm(),
+                    _ => f64::NAN,
+                };
+                (position, orientation, wrist)
+            }
+            None => (
+                (reached.translation.vector - waypoint.pose.translation.vector).norm(),
+                f64::NAN,
+                f64::NAN,
+            ),
         };
         trace.steps.push(Step {
             joints: current.clone(),

@@ -69,7 +69,20 @@ pub struct Waypoint {
     pub time: f64,
     /// The requested end-effector pose.
     pub pose: Isometry3<f64>,
+    /// How far along its segment, 0 to 1 (the minimum-jerk progress; 1 at the segment's last pose).
+    pub progress: f64,
+    /// Whether the orientation matters here: the final approach to the grasp and to the drop, and
+    /// holding still at each ([`ORIENTED_SEGMENTS`]). Elsewhere (the start, the moves to the shelf
+    /// and to the bin, the retreat with the target) a service may command the position only.
+    pub oriented: bool,
 }
+
+/// The segments whose orientation the task needs: reaching into the slot (the gripper must enter
+/// along +x), the grasp, lowering and tilting over the bin (it must point down at the release), the
+/// release. The moves between — swinging to the shelf, retreating with the target, swinging to the
+/// bin — only need the gripper's position; the first segment of each oriented run ("reach in",
+/// "lower and tilt") is the final approach, where a wrist held until then turns.
+pub const ORIENTED_SEGMENTS: [&str; 4] = ["reach in", "grasp", "lower and tilt", "release"];
 
 /// The planner's sampling interval, seconds.
 pub const SAMPLE_INTERVAL: f64 = 0.01;
@@ -169,6 +182,8 @@ pub fn pick_and_place(slot: [f64; 3]) -> Vec<Waypoint> {
         segment: "start",
         time: 0.0,
         pose: start_pose(),
+        progress: 1.0,
+        oriented: false,
     }];
     let mut from = start_pose();
     let mut t0 = 0.0;
@@ -181,6 +196,8 @@ pub fn pick_and_place(slot: [f64; 3]) -> Vec<Waypoint> {
                 segment: segment.name,
                 time: t0 + step as f64 * SAMPLE_INTERVAL,
                 pose: interpolate(&from, &segment.to, s, segment.path),
+                progress: if step == steps { 1.0 } else { s },
+                oriented: ORIENTED_SEGMENTS.contains(&segment.name),
             });
         }
         t0 += steps as f64 * SAMPLE_INTERVAL;
