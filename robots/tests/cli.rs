@@ -601,6 +601,74 @@ fn demo_runs_the_task_many_times_without_a_failure() {
 }
 
 #[test]
+fn demo_with_the_wrist_held_moves_the_gripper_exactly_and_the_wrist_less() {
+    let dir = temp_dir("demo-wrist-hold");
+    let out = run_ok(&[
+        "demo",
+        "--runs",
+        "20",
+        "--wrist",
+        "hold",
+        "--out",
+        dir.to_str().unwrap(),
+    ]);
+    assert!(out.contains("0 IK failures"), "{out}");
+    assert!(out.contains("wrist-hold/nearest"), "{out}");
+
+    let csv = std::fs::read_to_string(dir.join("runs.csv")).unwrap();
+    let mut lines = csv.lines();
+    let header: Vec<&str> = lines.next().unwrap().split(',').collect();
+    let column = |name: &str| header.iter().position(|h| *h == name).unwrap();
+    let rows: Vec<Vec<&str>> = lines.map(|l| l.split(',').collect()).collect();
+    assert_eq!(rows.len(), 20);
+    let (mut held, mut nearest) = (0.0, 0.0);
+    for row in &rows {
+        assert_eq!(row.len(), header.len());
+        let number = |name: &str| -> f64 { row[column(name)].parse().unwrap() };
+        assert_eq!(number("failures"), 0.0);
+        for error in ["worst_position", "worst_orientation", "worst_wrist_centre"] {
+            assert!(number(error) <= 1e-12, "{error} {}", number(error));
+        }
+        for joint in ["joint_4", "joint_5", "joint_6"] {
+            held += number(&format!("travel_wrist-hold_{joint}"));
+            nearest += number(&format!("travel_nearest_{joint}"));
+        }
+    }
+    assert!(
+        held < nearest,
+        "wrist travel: held {held}, nearest {nearest}"
+    );
+    assert_well_formed_svg(&dir.join("runs.svg"));
+
+    let summary = json(&run_ok(&[
+        "demo",
+        "--runs",
+        "9",
+        "--wrist",
+        "hold",
+        "--json",
+        "--out",
+        dir.to_str().unwrap(),
+    ]));
+    assert_eq!(summary["failures"]["wrist-hold"], 0);
+    let goal = |key: &str| summary["wrist_hold"][key].as_f64().unwrap();
+    assert!(goal("worst_path_position") <= 1e-12, "{summary}");
+    assert!(goal("worst_grasp_orientation") <= 1e-12, "{summary}");
+    assert!(goal("worst_drop_orientation") <= 1e-12, "{summary}");
+    assert!(summary["travel"]["wrist-hold"]["joint_5"].as_f64().unwrap() > 0.0);
+
+    let single = run_ok(&["demo", "--wrist", "hold", "--out", dir.to_str().unwrap()]);
+    assert!(single.contains("wrist-hold/nearest"), "{single}");
+    let trajectory = std::fs::read_to_string(dir.join("trajectory.csv")).unwrap();
+    assert!(trajectory
+        .lines()
+        .next()
+        .unwrap()
+        .contains("wrist_hold_joint_6"));
+    assert_well_formed_svg(&dir.join("joints.svg"));
+}
+
+#[test]
 fn demo_writes_csv_and_svg_and_reports() {
     let dir = temp_dir("demo");
     let out = run_ok(&["demo", "--out", dir.to_str().unwrap()]);
