@@ -136,13 +136,7 @@ impl<const N: usize, K: InverseKinematics<N> + Send + Sync> Robot for Builtin<N,
         current: &[f64],
         out: &mut [f64],
     ) -> Result<(), RobotError> {
-        check_joints(current, N)?;
-        if out.len() != N {
-            return Err(RobotError::WrongJointCount {
-                expected: N,
-                found: out.len(),
-            });
-        }
+        let current = nearest_arguments::<N>(current, out)?;
         let Some(solve) = self.position_nearest else {
             return Err(RobotError::Ik(IkError::NotSupported {
                 reason: "the position-only inverse kinematics with the wrist held is closed form \
@@ -150,7 +144,7 @@ impl<const N: usize, K: InverseKinematics<N> + Send + Sync> Robot for Builtin<N,
                     .into(),
             }));
         };
-        out.copy_from_slice(&solve(position, &to_array::<6>(current)?)?);
+        out.copy_from_slice(&solve(position, &to_array::<6>(&current)?)?);
         Ok(())
     }
 

@@ -267,13 +267,7 @@ impl<const N: usize> Robot for Runtime<N> {
         current: &[f64],
         out: &mut [f64],
     ) -> Result<(), RobotError> {
-        let current = to_array::<N>(current)?;
-        if out.len() != N {
-            return Err(RobotError::WrongJointCount {
-                expected: N,
-                found: out.len(),
-            });
-        }
+        let current = nearest_arguments::<N>(current, out)?;
         match &self.closed {
             Some(closed) => {
                 out.copy_from_slice(&closed.inverse_position_nearest(position, &six(&current)?)?)
