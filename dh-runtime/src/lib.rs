@@ -18,6 +18,7 @@ extern crate alloc;
 
 pub use nalgebra;
 
+pub mod arctan;
 pub mod chain;
 pub mod check;
 pub mod description;

@@ -10,7 +10,7 @@
 
 use nalgebra::Vector3;
 
-use crate::math;
+use crate::{arctan, math};
 
 /// Relative tolerance within which `|D| > r` in `A cos θ + B sin θ = D` is treated as rounding
 /// (and clamped to the boundary) rather than as "no solution".
@@ -181,7 +181,7 @@ pub fn planar_rotation_from(
 #[inline(always)]
 pub fn angle_of((rc, rs): (f64, f64)) -> Option<(f64, f64, f64)> {
     let norm = math::sqrt(rc * rc + rs * rs);
-    (norm > 0.0).then(|| (math::atan2(rs, rc), rc / norm, rs / norm))
+    (norm > 0.0).then(|| (arctan::atan2(rs, rc), rc / norm, rs / norm))
 }
 
 #[cfg(test)]

@@ -221,7 +221,7 @@ impl Parallel {
                         let c4 = ct * cs + st * ss;
                         let s4 = self.sign4 * (st * cs - ct * ss);
                         let q4 = Angle {
-                            value: crate::math::atan2(s4, c4),
+                            value: crate::arctan::atan2(s4, c4),
                             sin_cos: (s4, c4),
                         };
                         let q = [*q1, e.q2, e.q3, q4, *q5, q6];

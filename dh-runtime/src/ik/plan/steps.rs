@@ -9,7 +9,7 @@ use super::super::subproblems::{
     angle_of, dot, harmonic, harmonic_with_sigma, perpendicular, planar_rotation,
     planar_rotation_from, rotate, scale, times, vector, Harmonic,
 };
-use crate::{math, trig};
+use crate::{arctan, math, trig};
 
 /// Below this distance (metres) of the point from axis 1 the shoulder is singular: joint 1 keeps
 /// its seed value (and its half-turn), which reproduces the pose to well within the tolerance.
@@ -35,7 +35,7 @@ impl Angle {
     #[inline(always)]
     fn from_cos_sin(c: f64, s: f64) -> Self {
         Angle {
-            value: math::atan2(s, c),
+            value: arctan::atan2(s, c),
             sin_cos: (s, c),
         }
     }
@@ -221,7 +221,7 @@ impl Elbow {
         let mut first_q3 = 0.0;
         for (elbow, &(c3, s3)) in pair[..count].iter().enumerate() {
             let q3 = if elbow == 0 {
-                math::atan2(s3, c3)
+                arctan::atan2(s3, c3)
             } else {
                 // 2φ ∈ (−2π, 2π] and q3 ∈ (−π, π]: one exact step of 2π wraps it.
                 let q3 = self.twice_phase - first_q3;
@@ -887,7 +887,7 @@ impl ParallelWrist {
         let (rc, rs) = planar_rotation_from(&self.normal, &self.spin, &self.spin_turned, y);
         let norm = math::sqrt(rc * rc + rs * rs);
         Angle {
-            value: math::atan2(rs, rc),
+            value: arctan::atan2(rs, rc),
             sin_cos: (rs / norm, rc / norm),
         }
     }
