@@ -128,6 +128,48 @@ pub fn equivalents(
     count
 }
 
+/// For two joints a singularity leaves free along `a + δ`, `b − sign · δ` (only their
+/// combination is determined): the shift δ of least |δ| that puts some 2π-equivalent of each
+/// within its limits (`None` limits: anything goes), or `None` if no shift does.
+#[cold]
+pub fn trade_into(
+    a: f64,
+    a_limits: Option<(f64, f64)>,
+    b: f64,
+    b_limits: Option<(f64, f64)>,
+    sign: f64,
+) -> Option<f64> {
+    // The shifts that put a within its limits, and those that put b within its, turn by turn.
+    let for_a = |k: i32| a_limits.map(|(l, u)| (l - a + TAU * k as f64, u - a + TAU * k as f64));
+    let for_b = |m: i32| {
+        b_limits.map(|(l, u)| {
+            let (low, high) = if sign > 0.0 {
+                (b - u, b - l)
+            } else {
+                (l - b, u - b)
+            };
+            (low + TAU * m as f64, high + TAU * m as f64)
+        })
+    };
+    let mut best: Option<f64> = None;
+    for k in -2..=2 {
+        for m in -2..=2 {
+            let (low, high) = match (for_a(k), for_b(m)) {
+                (Some((l1, h1)), Some((l2, h2))) => (l1.max(l2), h1.min(h2)),
+                (Some(range), None) | (None, Some(range)) => range,
+                (None, None) => return Some(0.0),
+            };
+            if low <= high {
+                let shift = 0.0f64.clamp(low, high);
+                if best.is_none_or(|b: f64| shift.abs() < b.abs()) {
+                    best = Some(shift);
+                }
+            }
+        }
+    }
+    best
+}
+
 /// How far the 2π-equivalent of `angle` nearest to `[lower, upper]` lies outside it, and that value.
 pub fn nearest_outside(angle: f64, lower: f64, upper: f64) -> (f64, f64) {
     let below = angle + TAU * math::floor((upper - angle) / TAU);
@@ -212,6 +254,22 @@ mod tests {
         let mut out = [0.0; MAX_EQUIVALENTS];
         let n = equivalents(1.0 + 1e-13, Some((-1.0, 1.0)), &mut out);
         assert_eq!(&out[..n], &[1.0]);
+    }
+
+    #[test]
+    fn trade_into_finds_the_least_shift() {
+        let limits = Some((-170f64.to_radians(), 170f64.to_radians()));
+        // a + b = 175°: a = 0 leaves b outside; a = 5° and b = 170° is the least shift.
+        let shift = trade_into(0.0, limits, 175f64.to_radians(), limits, 1.0).unwrap();
+        assert!((shift - 5f64.to_radians()).abs() < 1e-15, "{shift}");
+        // Both inside: no shift.
+        assert_eq!(trade_into(0.1, limits, 0.2, limits, -1.0), Some(0.0));
+        // a − b fixed (sign −1): b = 175° needs b − 5°, so a − 5°.
+        let shift = trade_into(0.0, limits, 175f64.to_radians(), limits, -1.0).unwrap();
+        assert!((shift + 5f64.to_radians()).abs() < 1e-15, "{shift}");
+        // No room at all.
+        let narrow = Some((0.0, 0.1));
+        assert_eq!(trade_into(0.0, narrow, 1.0, narrow, 1.0), None);
     }
 
     #[test]

@@ -136,20 +136,8 @@ impl Plan {
                 if !same(q6.value, q[5], tolerance) {
                     return Err("wrist (joint 6 by subproblem 1)");
                 }
-                let y = rotate(
-                    &plan.wrist.axis5,
-                    q5.sin_cos.1,
-                    -q5.sin_cos.0,
-                    &vector(&plan.wrist.spin),
-                );
-                let y = rotate(&plan.wrist.axis6, q6.sin_cos.1, -q6.sin_cos.0, &y);
-                let y = rotation * mat_vec(&plan.tool_rotation_transposed, &y);
-                let y = rotate(&shoulder.axis, c1, -s1, &y);
-                let spin = plan.wrist.spin_of(&y);
-                let (st, ct) = spin.sin_cos;
-                let x = rotate(&shoulder.axis, c1, -s1, &u)
-                    + (vector(&shoulder.point) - vector(&plan.point2))
-                    - rotate(&plan.wrist.normal, ct, st, &vector(&plan.offset));
+                let u1 = rotate(&shoulder.axis, c1, -s1, &u);
+                let (spin, x) = plan.placed(&rotation, &u1, q1, q5, &q6);
                 let mut elbows = [ElbowBranch {
                     q2: zero,
                     q3: zero,

@@ -3,7 +3,8 @@
 
 use nalgebra::{Matrix3, Vector3};
 
-use super::super::subproblems::{mat_vec, rotate, vector};
+use super::super::angles::{trade_into, wrap};
+use super::super::subproblems::{harmonic, mat_vec, perpendicular, rotate, vector, Harmonic};
 use super::sink::Sink;
 use super::steps::{Angle, ArmBranch, ElbowBranch, ParallelWrist, Position, Shoulder, Wrist};
 use super::Verify;
@@ -69,6 +70,10 @@ impl Spherical {
             }
             let mut wrists = [arm.q; 2];
             let n = self.wrists(arm, &axis6, &reference, seed[3], sink, &mut wrists);
+            if n == 1 {
+                // One wrist branch: perhaps the singularity, where joints 4 and 6 trade.
+                self.free_within_limits(arm, &axis6, sink, &mut wrists[0]);
+            }
             for w in &wrists[..n] {
                 sink.push(&joined(arm, w));
             }
@@ -84,6 +89,30 @@ impl Spherical {
             }
         }
         Ok(())
+    }
+
+    /// At the wrist singularity (only q4 + s·q6 determined; joint 4 kept its seed), the
+    /// least shift of joints 4 and 6 along it that puts both within their limits.
+    #[cold]
+    fn free_within_limits<const C: usize, F: Verify>(
+        &self,
+        arm: &ArmBranch,
+        axis6: &Vector3<f64>,
+        sink: &Sink<'_, C, F>,
+        wrist: &mut [Angle; 3],
+    ) {
+        let [q4, _, q6] = *wrist;
+        if sink.allows(3, q4.value) && sink.allows(5, q6.value) {
+            return;
+        }
+        let Some(sign) = self.wrist.free_sign(&self.position.undo(arm, axis6)) else {
+            return;
+        };
+        let (limits4, limits6) = (sink.plan_limits(3), sink.plan_limits(5));
+        if let Some(shift) = trade_into(q4.value, limits4, q6.value, limits6, sign) {
+            wrist[0] = Angle::kept(q4.value + shift);
+            wrist[2] = Angle::kept(q6.value - sign * shift);
+        }
     }
 
     /// The wrist branches of `arm` into `out`; how many.
@@ -191,30 +220,27 @@ impl Parallel {
                 let normal1 = rotate(&shoulder.axis, c1, s1, &vector(&wrist.normal));
                 let m = mat_vec(&self.tool_rotation, &(rotation.transpose() * normal1));
                 for q5 in &fifths[..n5] {
-                    let q6 = wrist.sixth(&m, q5, seed[5]);
-                    // y = R1ᵀ R_all R6ᵀ R5ᵀ v = R234 v.
-                    let y = rotate(
-                        &wrist.axis5,
-                        q5.sin_cos.1,
-                        -q5.sin_cos.0,
-                        &vector(&wrist.spin),
-                    );
-                    let y = rotate(&wrist.axis6, q6.sin_cos.1, -q6.sin_cos.0, &y);
-                    let y = rotation * mat_vec(&self.tool_rotation_transposed, &y);
-                    let y = rotate(&shoulder.axis, c1, -s1, &y);
-                    let spin = wrist.spin_of(&y);
-                    let (st, ct) = spin.sin_cos;
-                    // Q = W − R1 R234 (W0 − Q0), with joint 1 undone, relative to p2.
-                    let x = u1 + (vector(&shoulder.point) - vector(&self.point2))
-                        - rotate(&wrist.normal, ct, st, &vector(&self.offset));
+                    let mut q6 = wrist.sixth(&m, q5, seed[5]);
+                    let (mut spin, mut x) = self.placed(rotation, &u1, q1, q5, &q6);
                     let mut elbows = [ElbowBranch {
                         q2: *q1,
                         q3: *q1,
                         sum: (1.0, 0.0),
                     }; 2];
-                    let n = self
+                    let mut n = self
                         .elbow
                         .solve(&x, seed[1], &mut sink.failures, &mut elbows);
+                    if n == 0 {
+                        // Joint 6 free (axes 4 and 6 in line): another q6 may bring Q in reach.
+                        if let Some(free) = self.free_sixth(&u1, q5, &q6, &spin, sink) {
+                            q6 = free;
+                            (spin, x) = self.placed(rotation, &u1, q1, q5, &q6);
+                            n = self
+                                .elbow
+                                .solve(&x, seed[1], &mut sink.failures, &mut elbows);
+                        }
+                    }
+                    let (st, ct) = spin.sin_cos;
                     for e in &elbows[..n] {
                         // q4 = ±(q2 + q3 + q4 − (q2 ± q3)).
                         let (cs, ss) = e.sum;
@@ -239,6 +265,84 @@ impl Parallel {
             }
         }
         Ok(())
+    }
+}
+
+impl Parallel {
+    /// The spin (q2 + q3 + q4, with the parallel signs) that joints 5 and 6 at `q5`, `q6` leave
+    /// to the parallel axes, and the point Q of axis 4 the elbow must then place, relative to p2
+    /// (joint 1 undone: `u1` is W − p1 turned back by `q1`).
+    #[inline(always)]
+    pub fn placed(
+        &self,
+        rotation: &Matrix3<f64>,
+        u1: &Vector3<f64>,
+        q1: &Angle,
+        q5: &Angle,
+        q6: &Angle,
+    ) -> (Angle, Vector3<f64>) {
+        let (shoulder, wrist) = (&self.shoulder, &self.wrist);
+        let (s1, c1) = q1.sin_cos;
+        // y = R1ᵀ R_all R6ᵀ R5ᵀ v = R234 v.
+        let y = rotate(
+            &wrist.axis5,
+            q5.sin_cos.1,
+            -q5.sin_cos.0,
+            &vector(&wrist.spin),
+        );
+        let y = rotate(&wrist.axis6, q6.sin_cos.1, -q6.sin_cos.0, &y);
+        let y = rotation * mat_vec(&self.tool_rotation_transposed, &y);
+        let y = rotate(&shoulder.axis, c1, -s1, &y);
+        let spin = wrist.spin_of(&y);
+        let (st, ct) = spin.sin_cos;
+        // Q = W − R1 R234 (W0 − Q0), with joint 1 undone, relative to p2.
+        let x = u1 + (vector(&shoulder.point) - vector(&self.point2))
+            - rotate(&wrist.normal, ct, st, &vector(&self.offset));
+        (spin, x)
+    }
+
+    /// Where joint 6 is free at `q5` and `q6` (its seed) leaves Q out of the elbow's reach: the
+    /// q6 within its limits nearest to `q6` that puts Q on the edge of the reach (Q turns about
+    /// W with the spin, so its distance from axis 2 is `K − 2 (A cos spin + B sin spin)`); `None`
+    /// when joint 6 is not free or no q6 within the limits reaches.
+    #[cold]
+    fn free_sixth<const C: usize, F: Verify>(
+        &self,
+        u1: &Vector3<f64>,
+        q5: &Angle,
+        q6: &Angle,
+        spin: &Angle,
+        sink: &Sink<'_, C, F>,
+    ) -> Option<Angle> {
+        let sign = self.wrist.free_sign(q5)?;
+        let normal = &self.wrist.normal;
+        // Q = c − R_n(spin) o, with c and o ⟂ n.
+        let c = perpendicular(
+            normal,
+            &(u1 + (vector(&self.shoulder.point) - vector(&self.point2))),
+        );
+        let o = vector(&self.offset);
+        let o_turned = vector(normal).cross(&o);
+        let (a, b) = (c.dot(&o), c.dot(&o_turned));
+        let k = c.norm_squared() + o.norm_squared();
+        let (near, far) = self.elbow.reach;
+        let mut best: Option<(f64, f64)> = None;
+        for edge in [far, near] {
+            let solutions = match harmonic(a, b, 0.5 * (k - edge * edge), a * a + b * b, 0.0) {
+                Harmonic::Two(two) => two,
+                Harmonic::One(one) => [one, one],
+                Harmonic::Degenerate | Harmonic::None { .. } => continue,
+            };
+            for (cs, ss) in solutions {
+                let turn = wrap(crate::math::atan2(ss, cs) - spin.value);
+                // spin + sign · q6 is fixed.
+                let value = wrap(q6.value - sign * turn);
+                if sink.allows(5, value) && best.is_none_or(|(t, _)| turn.abs() < t.abs()) {
+                    best = Some((turn, value));
+                }
+            }
+        }
+        best.map(|(_, value)| Angle::kept(value))
     }
 }
 

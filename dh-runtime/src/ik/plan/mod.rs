@@ -48,10 +48,12 @@ use nalgebra::{Isometry3, Matrix3, Vector3};
 
 pub use families::{Branch, BranchSide, Family, Parallel, Spherical};
 pub use position_only::most_position_solutions;
-pub use sink::{Mode, VERIFY_ANGLE_TOLERANCE, VERIFY_POSITION_TOLERANCE};
+pub use sink::{
+    Mode, LIMIT_SNAP, SNAPPED_TOLERANCE, VERIFY_ANGLE_TOLERANCE, VERIFY_POSITION_TOLERANCE,
+};
 pub use steps::{
     half_turn, Angle, ArmBranch, Elbow, ElbowBranch, ParallelWrist, Position, Shoulder, Third,
-    Wrist, WristBranch, FAR_AWAY, SHOULDER_SINGULAR_DISTANCE, WRIST_SINGULAR_SINE,
+    Wrist, WristBranch, FAR_AWAY, SHOULDER_SINGULAR_DISTANCE, WRIST_FREE_SINE, WRIST_SINGULAR_SINE,
 };
 
 #[cfg(feature = "loader")]
@@ -64,6 +66,8 @@ pub use refusal::{Mismatch, NotClosedForm};
 pub use runtime::ClosedForm;
 
 use sink::Sink;
+
+use super::angles::{equivalent_range, nearest_outside};
 
 use crate::{IkError, Solutions};
 
@@ -110,14 +114,16 @@ impl Plan {
         crate::pose::validate(pose)?;
         let rotation = pose.rotation.to_rotation_matrix().into_inner();
         let translation = pose.translation.vector;
+        // A joint left free by a singularity keeps its seed value: one within its limits.
+        let seed = self.within_limits(seed);
         // The steps solve the chain they were built on: for a reversed plan the inverse pose.
         let (solve_rotation, solve_translation, solve_seed) = if self.reversed {
             let inverse = rotation.transpose();
-            let mut reversed_seed = *seed;
+            let mut reversed_seed = seed;
             reversed_seed.reverse();
             (inverse, -(inverse * translation), reversed_seed)
         } else {
-            (rotation, translation, *seed)
+            (rotation, translation, seed)
         };
         let mut sink = Sink {
             reversed: self.reversed,
@@ -162,6 +168,32 @@ impl Plan {
             }
         }
         result
+    }
+
+    /// `seed` with each joint that has no value within its limits (a revolute joint: no
+    /// 2π-equivalent) moved onto the nearest limit.
+    #[inline(always)]
+    fn within_limits(&self, seed: &[f64; 6]) -> [f64; 6] {
+        let moved = |j: usize| {
+            let value = seed[j];
+            let Some(limits) = self.limits[j] else {
+                return value;
+            };
+            let (lower, upper) = (limits.lower, limits.upper);
+            if (value >= lower && value <= upper) || !value.is_finite() {
+                // Inside, or not a number to move (the pose check has refused the request).
+                value
+            } else if self.prismatic[j] {
+                value.clamp(lower, upper)
+            } else if equivalent_range(value, Some((lower, upper))).1 > 0 {
+                value
+            } else if nearest_outside(value, lower, upper).1 < lower {
+                lower
+            } else {
+                upper
+            }
+        };
+        [moved(0), moved(1), moved(2), moved(3), moved(4), moved(5)]
     }
 
     /// The limits as `(lower, upper)` pairs.

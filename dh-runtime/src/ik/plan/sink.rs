@@ -4,15 +4,24 @@
 
 use nalgebra::{Matrix3, Vector3};
 
-use super::super::angles::{equivalent, equivalent_range};
+use super::super::angles::{equivalent, equivalent_range, nearest_outside};
 use super::super::failures::Failures;
 use super::steps::Angle;
-use crate::Solutions;
+use crate::{trig, Solutions};
 
 /// Largest position error (metres) of a solution's forward kinematics against the requested pose.
 pub const VERIFY_POSITION_TOLERANCE: f64 = 1e-9;
 /// Largest orientation error (radians) of a solution's forward kinematics against the requested pose.
 pub const VERIFY_ANGLE_TOLERANCE: f64 = 1e-9;
+
+/// How far (radians, or metres for a prismatic joint) beyond a limit a solution's joint may come
+/// out and be moved onto the limit: near a singularity a joint that is exactly at its limit is
+/// computed up to √(rounding) off. The moved solution is kept only if its forward kinematics
+/// reproduces the pose within [`SNAPPED_TOLERANCE`].
+pub const LIMIT_SNAP: f64 = 1e-7;
+/// Largest position (metres) and orientation (radians) error of a solution with a joint moved onto
+/// its limit ([`LIMIT_SNAP`]): tighter than an unmoved solution's, the move being a correction.
+pub const SNAPPED_TOLERANCE: f64 = 1e-10;
 
 /// Which solutions of a branch are wanted.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -79,12 +88,42 @@ where
         core::array::from_fn(|j| self.pair(j))
     }
 
-    /// Whether the plan's joints 1–3 of `values` each have a value within their limits.
+    /// Whether the plan's joint `j` (0-based) can take `value` within its limits.
+    #[inline(always)]
+    pub fn allows(&self, j: usize, value: f64) -> bool {
+        self.inside(self.joint(j), value)
+    }
+
+    /// The limits of the plan's joint `j` (0-based) as `(lower, upper)`.
+    #[inline(always)]
+    pub fn plan_limits(&self, j: usize) -> Option<(f64, f64)> {
+        self.pair(self.joint(j))
+    }
+
+    /// Whether the plan's joints 1–3 of `values` each have a value within their limits, or
+    /// within [`LIMIT_SNAP`] of one (which [`push`](Self::push) may move onto it).
     #[inline(always)]
     pub fn within(&self, values: &[Angle]) -> bool {
-        self.inside(self.joint(0), values[0].value)
-            && self.inside(self.joint(1), values[1].value)
-            && self.inside(self.joint(2), values[2].value)
+        let near = |j: usize| {
+            let (joint, value) = (self.joint(j), values[j].value);
+            self.inside(joint, value) || self.near_limit(joint, value)
+        };
+        near(0) && near(1) && near(2)
+    }
+
+    /// Whether the description's joint `joint` at `value` (outside its limits) lies within
+    /// [`LIMIT_SNAP`] of them.
+    #[cold]
+    fn near_limit(&self, joint: usize, value: f64) -> bool {
+        let Some((lower, upper)) = self.pair(joint) else {
+            return true;
+        };
+        let gap = if self.prismatic[joint] {
+            (lower - value).max(value - upper)
+        } else {
+            nearest_outside(value, lower, upper).0
+        };
+        gap <= LIMIT_SNAP
     }
 
     /// The first value within the limits of the description's joint `joint` equivalent to
@@ -103,6 +142,62 @@ where
         } else {
             equivalent_range(value, self.pair(joint))
         }
+    }
+
+    /// The squared position and angle errors of the forward kinematics of `q` against the pose.
+    #[inline(always)]
+    fn miss(&self, q: &[f64; 6], sin_cos: &[(f64, f64); 6]) -> (f64, f64) {
+        // ‖R₁ − R₂‖²_F = 8 sin²(θ/2) ≈ 2θ² for the angle θ between the rotations.
+        let (rotation, translation) = (self.verify)(sin_cos, q);
+        let angle2 = 0.5 * (rotation - self.rotation).norm_squared();
+        let position2 = (translation - self.translation).norm_squared();
+        (position2, angle2)
+    }
+
+    /// Moves each joint of `q` (description order) that lies outside its limits by at most
+    /// [`LIMIT_SNAP`] onto the limit, with its `sin_cos` and range; true when that leaves every
+    /// joint within its limits and the moved solution still reproduces the pose
+    /// ([`SNAPPED_TOLERANCE`]).
+    #[cold]
+    fn snap(
+        &self,
+        q: &mut [f64; 6],
+        sin_cos: &mut [(f64, f64); 6],
+        ranges: &mut [(f64, usize); 6],
+    ) -> bool {
+        let original = *q;
+        for j in 0..6 {
+            if ranges[j].1 > 0 {
+                continue;
+            }
+            let Some((lower, upper)) = self.pair(j) else {
+                return false;
+            };
+            let (gap, nearest) = if self.prismatic[j] {
+                ((lower - q[j]).max(q[j] - upper), q[j])
+            } else {
+                nearest_outside(q[j], lower, upper)
+            };
+            if gap > LIMIT_SNAP {
+                return false;
+            }
+            q[j] = if nearest < lower { lower } else { upper };
+            if !self.prismatic[j] {
+                sin_cos[j] = trig::sin_cos(q[j]);
+            }
+            ranges[j] = self.range(j, q[j]);
+            if ranges[j].1 == 0 {
+                return false;
+            }
+        }
+        let (position2, angle2) = self.miss(q, sin_cos);
+        let tolerance2 = SNAPPED_TOLERANCE * SNAPPED_TOLERANCE;
+        if position2 <= tolerance2 && angle2 <= tolerance2 {
+            return true;
+        }
+        // Then reported as the limit it is, at the value the solver found.
+        *q = original;
+        false
     }
 
     /// Records a branch whose joints `values` (in the plan's order) are blocked by the limits.
@@ -128,9 +223,9 @@ where
     /// Verifies the branch `values` (in the plan's order) and adds its solutions.
     #[inline(always)]
     pub fn push(&mut self, values: &[Angle; 6]) {
-        let (q, sin_cos) = self.description_order(values);
+        let (mut q, mut sin_cos) = self.description_order(values);
         // Joint by joint with literal indices (see `inside`).
-        let ranges = [
+        let mut ranges = [
             self.range(0, q[0]),
             self.range(1, q[1]),
             self.range(2, q[2]),
@@ -145,19 +240,19 @@ where
             || ranges[4].1 == 0
             || ranges[5].1 == 0
         {
-            let pairs = self.pairs();
-            self.failures.record_blocked(&q, &pairs, self.prismatic);
-            return;
-        }
-        // ‖R₁ − R₂‖²_F = 8 sin²(θ/2) ≈ 2θ² for the angle θ between the rotations.
-        let (rotation, translation) = (self.verify)(&sin_cos, &q);
-        let angle2 = 0.5 * (rotation - self.rotation).norm_squared();
-        let position2 = (translation - self.translation).norm_squared();
-        let within = position2 <= VERIFY_POSITION_TOLERANCE * VERIFY_POSITION_TOLERANCE
-            && angle2 <= VERIFY_ANGLE_TOLERANCE * VERIFY_ANGLE_TOLERANCE;
-        if !within {
-            self.failures.record_inaccurate(position2, angle2);
-            return;
+            if !self.snap(&mut q, &mut sin_cos, &mut ranges) {
+                let pairs = self.pairs();
+                self.failures.record_blocked(&q, &pairs, self.prismatic);
+                return;
+            }
+        } else {
+            let (position2, angle2) = self.miss(&q, &sin_cos);
+            let within = position2 <= VERIFY_POSITION_TOLERANCE * VERIFY_POSITION_TOLERANCE
+                && angle2 <= VERIFY_ANGLE_TOLERANCE * VERIFY_ANGLE_TOLERANCE;
+            if !within {
+                self.failures.record_inaccurate(position2, angle2);
+                return;
+            }
         }
         let (limits, prismatic) = (self.limits, self.prismatic);
         let v = |joint: usize, k: usize| {

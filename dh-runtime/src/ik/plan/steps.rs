@@ -17,6 +17,11 @@ pub const SHOULDER_SINGULAR_DISTANCE: f64 = 1e-12;
 /// Below this `|sin|` of the angle between the first wrist axis and the axis it must point along,
 /// the wrist is singular: that joint keeps its seed value and the last one takes the rest.
 pub const WRIST_SINGULAR_SINE: f64 = 1e-13;
+/// Below this `|sin|` of the angle between axes 4 and 6 of a three-parallel-axes wrist (q5 at its
+/// singularity) joint 6 is free: only q6 together with the sum of joints 2–4 is determined. Joint 6
+/// then keeps its seed (moved within its limits) unless that puts the elbow out of reach; a
+/// choice off the true value by δ moves the pose by at most this sine times δ (≤ π · 1e-11).
+pub const WRIST_FREE_SINE: f64 = 1e-11;
 /// Points farther than this (metres) from axis 1 are rejected as unreachable before any
 /// arithmetic that could overflow.
 pub const FAR_AWAY: f64 = 1e12;
@@ -43,7 +48,7 @@ impl Angle {
     /// A joint kept at its seed (a singular configuration), wrapped so that the value and its
     /// sine and cosine agree for any seed.
     #[inline(always)]
-    fn kept(seed: f64) -> Self {
+    pub(super) fn kept(seed: f64) -> Self {
         let value = wrap(seed);
         Angle {
             value,
@@ -730,6 +735,14 @@ impl Wrist {
         count
     }
 
+    /// At the singularity (axis 6 turned onto ω4's line, `target` as for [`solve`](Self::solve)):
+    /// the sign s with which joints 4 and 6 trade (the pose fixes q4 + s·q6); `None` elsewhere.
+    #[cold]
+    pub fn free_sign(&self, target: &Vector3<f64>) -> Option<f64> {
+        let singular = perpendicular(&self.axis4, target).norm() < WRIST_SINGULAR_SINE;
+        singular.then(|| dot(&self.axis4, target).signum())
+    }
+
     /// ω5 · R4ᵀ t = 0 (subproblem 4 with D = 0: its two solutions half a turn apart, exact from
     /// the components of t ⟂ ω4), then q5 turns ω6 onto R4ᵀ t (subproblem 1).
     #[inline(always)]
@@ -868,17 +881,37 @@ impl ParallelWrist {
         }
     }
 
-    /// Joint 6: turn `m = R_allᵀ R1 n` about ω6 onto R5ᵀ n (the seed at the singularity).
+    /// Joint 6: turn `m = R_allᵀ R1 n` about ω6 onto R5ᵀ n (the seed where joint 6 is free, see
+    /// [`WRIST_FREE_SINE`]).
     #[inline(always)]
     pub fn sixth(&self, m: &Vector3<f64>, q5: &Angle, seed6: f64) -> Angle {
-        let goal = rotate(&self.axis5, q5.cos(), -q5.sin(), &vector(&self.normal));
+        let goal = self.goal(q5);
+        if perpendicular(&self.axis6, &goal).norm_squared() < WRIST_FREE_SINE * WRIST_FREE_SINE {
+            return Angle::kept(seed6);
+        }
         match angle_of(planar_rotation(&self.axis6, m, &goal)) {
-            Some((value, c, s)) if (c * c + s * s) > 0.0 => Angle {
+            Some((value, c, s)) => Angle {
                 value,
                 sin_cos: (s, c),
             },
-            _ => Angle::kept(seed6),
+            None => Angle::kept(seed6),
         }
+    }
+
+    /// R5ᵀ n: where axis 6 must point for the parallel axes to be straight.
+    #[inline(always)]
+    fn goal(&self, q5: &Angle) -> Vector3<f64> {
+        rotate(&self.axis5, q5.cos(), -q5.sin(), &vector(&self.normal))
+    }
+
+    /// At `q5` where joint 6 is free (axes 4 and 6 in line, see [`WRIST_FREE_SINE`]): the sign s
+    /// with which it trades against the spin (the pose fixes spin + s·q6); `None` elsewhere.
+    #[cold]
+    pub fn free_sign(&self, q5: &Angle) -> Option<f64> {
+        let goal = self.goal(q5);
+        let free =
+            perpendicular(&self.axis6, &goal).norm_squared() < WRIST_FREE_SINE * WRIST_FREE_SINE;
+        free.then(|| dot(&self.axis6, &goal).signum())
     }
 
     /// (angle, cos, sin) of q2 + q3 + q4 (with the parallel signs) from `y = R234 v`.
