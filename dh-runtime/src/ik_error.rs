@@ -7,9 +7,10 @@ use alloc::borrow::Cow;
 #[non_exhaustive]
 pub enum IkError {
     /// The pose is out of the arm's reach.
-    #[error("pose unreachable: the wrist centre is {distance:.6} m out of the arm's reach")]
+    #[error("pose unreachable: {distance:.6} m out of the arm's reach")]
     Unreachable {
-        /// How far (metres) the wrist centre (or end effector) lies beyond what the arm can reach.
+        /// How far (metres) the point the arm places first (the wrist centre of a spherical wrist,
+        /// the point on axis 4 of three parallel axes) lies beyond what the arm can reach.
         distance: f64,
     },
     /// The pose is reachable, but every solution violates a joint limit.
