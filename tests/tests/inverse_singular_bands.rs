@@ -1,10 +1,11 @@
 //! Singular bands: joint vectors at ε ∈ {1e-3, 1e-6, 1e-9, 1e-12} from each singularity of every
 //! family (wrist, shoulder, elbow stretched and folded; for the three-parallel-axes family also
-//! q5 = 0), on arms with offset joint zeros. Every solution must reproduce the pose within 1e-10,
-//! and the source must be among them — within 1e-9 where the pose determines it well, and where
-//! the problem itself amplifies rounding (the square-root behaviour of two branches merging, a
-//! joint left undetermined) within what the conditioning allows, stated per case. The worst
-//! figures are printed (`--nocapture`).
+//! q5 = 0 exactly, the shoulder singularity and the UR5 upright), on arms with offset joint
+//! zeros. Every solution must reproduce the pose within 1e-10, and the source must be among them
+//! — within 1e-9 where the pose determines it well, and where the problem itself amplifies
+//! rounding (the square-root behaviour of two branches merging, [`elbow_band`]; a joint left
+//! undetermined) within what the conditioning allows, stated per case. The worst figures are
+//! printed (`--nocapture`).
 
 mod inverse_support;
 
@@ -114,13 +115,12 @@ fn kr210_with_offset_wrist_zero() {
         let mut q = base;
         q[4] = 0.7;
         q[2] = stretched + epsilon;
-        // Two elbow branches merging: q3 is determined to about √(rounding / ε)-amplified error.
         let d = check(
             &Kr210OffsetWrist,
             "KR210 offset wrist: elbow stretched",
             q,
             ALL,
-            1e-7,
+            elbow_band(epsilon),
         );
         report("KR210 offset wrist: elbow stretched", epsilon, d);
     }
@@ -162,15 +162,19 @@ fn ur5_with_offsets() {
     for epsilon in EPSILONS {
         for (what, joint, at, compared, found) in [
             ("UR5 offsets: wrist (q5 = 0)", 4, 0.0, BUT_4_AND_6, 1e-9),
-            // Two elbow branches merging: q3 is determined to about √(rounding / ε), and q2 and
-            // q4 amplify it by the lever of the nearly folded arm (about 12× for the UR5).
-            ("UR5 offsets: elbow stretched", 2, 0.0, ALL, 1e-6),
+            (
+                "UR5 offsets: elbow stretched",
+                2,
+                0.0,
+                ALL,
+                elbow_band(epsilon),
+            ),
             (
                 "UR5 offsets: elbow folded",
                 2,
                 std::f64::consts::PI - 2.0 * epsilon,
                 ALL,
-                1e-6,
+                elbow_band(epsilon),
             ),
         ] {
             let mut q = base;
@@ -190,40 +194,101 @@ fn ur5_with_offsets() {
                 report(what, epsilon, d);
             }
         }
-        // The shoulder: W at the lateral offset's distance from axis 1 (the q1 pair merges).
-        let source = [0.3, -0.9, 1.1, 0.2, 0.8, 0.6];
-        let pose = Ur5Offsets.forward(&source);
-        let solutions = Ur5Offsets.inverse(&pose).unwrap();
-        assert!(solutions.len() >= 4, "{solutions:?}");
     }
-    let plan_height = match Ur5Offsets::IK_PLAN.family {
-        dh_runtime::__private::Family::Parallel(p) => p.shoulder.height,
-        _ => panic!("three parallel axes"),
-    };
-    // W exactly at the shoulder singularity plus ε: orientations chosen at random.
-    let in_tool = match Ur5Offsets::IK_PLAN.family {
-        dh_runtime::__private::Family::Parallel(p) => Vector3::from(p.intersection_in_tool),
-        _ => unreachable!(),
-    };
-    let base_turn = UnitQuaternion::from_axis_angle(&Vector3::z_axis(), 0.4);
+    // Exactly at q5 = 0 joint 6 is free: joints 1 and 5 are the source's, and whatever q6 is
+    // chosen, every solution reproduces the pose (`check`).
+    for q6 in [0.6, -2.9] {
+        let mut q = base;
+        q[4] = 0.0;
+        q[5] = q6;
+        let compared = [true, false, false, false, true, false];
+        let d = check(
+            &Ur5Offsets,
+            "UR5 offsets: wrist (q5 = 0)",
+            q,
+            compared,
+            1e-9,
+        );
+        report("UR5 offsets: wrist (q5 = 0)", 0.0, d);
+    }
+    // The shoulder singularity: W over the lateral offset (the q1 pair of subproblem 4 merges).
+    let at = shoulder_singular(&Ur5Offsets, [0.0, -0.9, 1.1, 0.2, 0.8, 0.6]);
     for epsilon in EPSILONS {
-        let rotation = UnitQuaternion::from_euler_angles(0.4, 0.2, -0.7);
-        let wrist = base_turn * Vector3::new(0.2, plan_height.abs() + epsilon, 0.3);
-        let pose = Isometry3::from_parts(Translation3::from(wrist - rotation * in_tool), rotation);
-        let Ok(solutions) = Ur5Offsets.inverse(&pose) else {
-            continue;
-        };
-        let mut worst: f64 = 0.0;
-        for source in solutions.iter() {
-            worst = worst.max(check(
+        for sign in [1.0, -1.0] {
+            let mut q = at;
+            q[0] = 0.3;
+            q[1] += sign * epsilon;
+            // Subproblem 4 at its double root: q1 to √(rounding), the rest following it.
+            let d = check(
                 &Ur5Offsets,
                 "UR5 offsets: shoulder",
-                *source,
-                BUT_4_AND_6,
-                1e-6,
-            ));
+                q,
+                ALL,
+                elbow_band(epsilon),
+            );
+            report("UR5 offsets: shoulder", epsilon, d);
         }
-        report("UR5 offsets: shoulder", epsilon, worst);
+    }
+}
+
+/// Where two branches merge (elbow stretched or folded, subproblem 4 at its double root), the
+/// pose determines the merging joint to about rounding / ε, and no better than √(rounding)
+/// times the arm's lever (about 1e-7 rad for the UR5 at ε = 1e-12): the bound on how far the
+/// nearest solution may lie from the source, from 1e-9 (well off the singularity) to 1e-6.
+fn elbow_band(epsilon: f64) -> f64 {
+    (1e-14 / epsilon).clamp(1e-9, 1e-6)
+}
+
+/// `q` with joint 2 moved (joint 1 at 0) until W, where axes 5 and 6 meet, lies over the
+/// shoulder's lateral offset: `(ω1 × n) · (W − p1) = 0` (the q1 pair merges), by bisection.
+fn shoulder_singular(robot: &Ur5Offsets, mut q: [f64; 6]) -> [f64; 6] {
+    let dh_runtime::__private::Family::Parallel(plan) = Ur5Offsets::IK_PLAN.family else {
+        panic!("three parallel axes");
+    };
+    let in_tool = Vector3::from(plan.intersection_in_tool);
+    let (cross, point) = (
+        Vector3::from(plan.shoulder.cross),
+        Vector3::from(plan.shoulder.point),
+    );
+    let across = |q2: f64| {
+        let mut moved = q;
+        moved[1] = q2;
+        let w = robot.forward(&moved) * dh_runtime::nalgebra::Point3::from(in_tool);
+        cross.dot(&(w.coords - point))
+    };
+    // The first sign change on a scan of joint 2's turn, then bisection.
+    let step = std::f64::consts::TAU / 64.0;
+    let low = (0..64)
+        .map(|k| -std::f64::consts::PI + step * k as f64)
+        .find(|&v| across(v).signum() != across(v + step).signum())
+        .expect("W crosses the plane of the shoulder's offset");
+    let (mut low, mut high) = (low, low + step);
+    for _ in 0..200 {
+        let middle = 0.5 * (low + high);
+        if across(middle).signum() == across(low).signum() {
+            low = middle;
+        } else {
+            high = middle;
+        }
+    }
+    q[1] = 0.5 * (low + high);
+    q
+}
+
+#[test]
+fn ur5_upright() {
+    // Axes 2, 3, 4 straight up and q5 = 0 (axes 4 and 6 in line): the elbow is stretched, so
+    // only the source's q6 puts the point on axis 4 in reach; a solver that keeps q6 at its seed
+    // finds the pose unreachable.
+    use std::f64::consts::{FRAC_PI_2, PI};
+    for q6 in [0.0, 1.0, -2.5] {
+        let q = [0.0, -FRAC_PI_2, 0.0, -FRAC_PI_2, 0.0, q6];
+        let d = check(&robots::Ur5, "UR5: upright", q, ALL, 1e-6);
+        report("UR5: upright", 0.0, d);
+        // The same pose on the arm with offsets, a base turn and a tilted tool.
+        let q = [0.0, 0.0, 0.0, -PI, 0.0, q6];
+        let d = check(&Ur5Offsets, "UR5 offsets: upright", q, ALL, 1e-6);
+        report("UR5 offsets: upright", 0.0, d);
     }
 }
 
@@ -284,7 +349,7 @@ fn spherical_wrist_at_the_shoulder() {
         ] {
             let mut q = base;
             q[3] = dh_runtime::ik::angles::wrap(at) + epsilon;
-            let d = check(&SphericalShoulder, what, q, ALL, 1e-7);
+            let d = check(&SphericalShoulder, what, q, ALL, elbow_band(epsilon));
             report(what, epsilon, d);
         }
     }
