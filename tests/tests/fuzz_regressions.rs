@@ -6,7 +6,12 @@
 #[path = "../../dh-runtime/fuzz/src/lib.rs"]
 mod runtime_contracts;
 
+#[path = "../../robots/fuzz/src/lib.rs"]
+mod robot_contracts;
+
 use std::path::Path;
+
+use arbitrary::{Arbitrary, Unstructured};
 
 /// The files of `fuzz_regressions/<target>/` (if any) and of `<fuzz crate>/seeds/<target>/`, each
 /// with its path.
@@ -56,5 +61,22 @@ fn urdf_import() {
     for (name, data) in inputs("dh-runtime", "urdf_import") {
         println!("{name}");
         runtime_contracts::urdf_import(&data);
+    }
+}
+
+#[test]
+fn inverse() {
+    for (name, data) in inputs("robots", "inverse") {
+        println!("{name}");
+        // As libfuzzer-sys's `fuzz_target!` builds it: too short an input is skipped, else the
+        // whole input, the last field taking the rest.
+        if data.len() < robot_contracts::Input::size_hint(0).0 {
+            continue;
+        }
+        let Ok(input) = robot_contracts::Input::arbitrary_take_rest(Unstructured::new(&data))
+        else {
+            continue;
+        };
+        robot_contracts::inverse(&input);
     }
 }
