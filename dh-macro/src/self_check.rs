@@ -9,7 +9,7 @@ mod inverse;
 
 pub use inverse::run as inverse;
 
-use dh_runtime::nalgebra::{Isometry3, Matrix4};
+use dh_runtime::nalgebra::{DMatrix, Isometry3, Matrix4, Vector3};
 use dh_runtime::rng::SplitMix64;
 use dh_runtime::{chain, Chain, Description};
 
@@ -26,6 +26,9 @@ struct Programs {
     forward_sin_cos: Option<Compiled>,
     frames: Compiled,
     links: Compiled,
+    jacobian: Compiled,
+    jacobian_tool: Compiled,
+    forward_with_jacobian: Compiled,
 }
 
 /// Joint vectors checked: the zero vector, then random vectors within the limits.
@@ -48,6 +51,9 @@ pub fn run(description: &Description, model: &Model, functions: &Functions) -> R
             .transpose()?,
         frames: Compiled::function(&functions.frames)?,
         links: Compiled::function(&functions.link_transforms)?,
+        jacobian: Compiled::function(&functions.velocity.jacobian)?,
+        jacobian_tool: Compiled::function(&functions.velocity.jacobian_tool)?,
+        forward_with_jacobian: Compiled::function(&functions.velocity.forward_with_jacobian)?,
     };
     let chain = Chain::new(description);
     let mut rng = SplitMix64::new(0x5e1f_c8ec);
@@ -99,6 +105,7 @@ fn check_at(chain: &Chain, model: &Model, programs: &Programs, q: &[f64]) -> Res
         &links,
         q,
     )?;
+    check_jacobians(chain, programs, &end, q)?;
     for shown in &model.shown {
         let reference = match &shown.reference {
             Reference::Link(i) => links[*i],
@@ -112,6 +119,81 @@ fn check_at(chain: &Chain, model: &Model, programs: &Programs, q: &[f64]) -> Res
             &reference.to_homogeneous(),
             q,
         )?;
+    }
+    Ok(())
+}
+
+/// The emitted Jacobians against the chain's (the tool-frame one rotated by the chain's tool
+/// rotation), and `forward_with_jacobian` against `forward_parts` and `jacobian`: the same entries,
+/// bit for bit, since they are the same nodes of one graph.
+fn check_jacobians(
+    chain: &Chain,
+    programs: &Programs,
+    end: &Isometry3<f64>,
+    q: &[f64],
+) -> Result<(), String> {
+    let base = chain.jacobian(q).map_err(|e| e.to_string())?;
+    let inverse = end.rotation.inverse();
+    let mut tool = base.clone();
+    for mut column in tool.column_iter_mut() {
+        let linear = inverse * Vector3::new(column[0], column[1], column[2]);
+        let angular = inverse * Vector3::new(column[3], column[4], column[5]);
+        for k in 0..3 {
+            column[k] = linear[k];
+            column[k + 3] = angular[k];
+        }
+    }
+    let jacobian = programs.jacobian.run_values(q)?;
+    compare_jacobian("the Jacobian (`jacobian`)", &jacobian[0], &base, q)?;
+    let jacobian_tool = programs.jacobian_tool.run_values(q)?;
+    compare_jacobian(
+        "the tool-frame Jacobian (`jacobian_tool`)",
+        &jacobian_tool[0],
+        &tool,
+        q,
+    )?;
+    let both = programs.forward_with_jacobian.run_values(q)?;
+    let pose = programs.forward.run_values(q)?;
+    let bitwise = |a: &[f64], b: &[f64]| {
+        a.len() == b.len() && a.iter().zip(b).all(|(x, y)| x.to_bits() == y.to_bits())
+    };
+    if both.len() != 2 || !bitwise(&both[0], &pose[0]) || !bitwise(&both[1], &jacobian[0]) {
+        return Err(format!(
+            "dh-macro self-check failed: `forward_with_jacobian` at q = {q:?} differs from \
+             `forward_parts` and `jacobian`; no code was generated. This is a bug in dh-macro: \
+             please report it with the YAML file."
+        ));
+    }
+    Ok(())
+}
+
+/// Column-major `generated` against `reference`, entry by entry.
+fn compare_jacobian(
+    what: &str,
+    generated: &[f64],
+    reference: &DMatrix<f64>,
+    q: &[f64],
+) -> Result<(), String> {
+    if generated.len() != reference.len() {
+        return Err(format!(
+            "dh-macro self-check failed: {what} has {} entries, the chain's {}; this is a bug in \
+             dh-macro",
+            generated.len(),
+            reference.len()
+        ));
+    }
+    for (n, (&value, &expected)) in generated.iter().zip(reference.iter()).enumerate() {
+        let difference = (value - expected).abs();
+        if !(difference <= TOLERANCE * (1.0 + expected.abs())) {
+            return Err(format!(
+                "dh-macro self-check failed: entry (row {}, column {}) of {what} at q = {q:?} \
+                 evaluates to {value:e}, but the numeric chain's Jacobian gives {expected:e}; no \
+                 code was generated. This is a bug in dh-macro: please report it with the YAML \
+                 file.",
+                n % 6 + 1,
+                n / 6 + 1
+            ));
+        }
     }
     Ok(())
 }
@@ -200,6 +282,60 @@ mod tests {
             message.contains("entry (row 1, column 2) of the tool pose"),
             "{message}"
         );
+    }
+
+    /// A wrong Jacobian node is reported with its entry, and so is a wrong assembly of each of the
+    /// three Jacobian functions.
+    #[test]
+    fn a_wrong_jacobian_is_reported() {
+        let description = test_robots::kr210();
+        let model = Model::new(&description);
+        let mut plan = Plan::new(&model);
+        // column 2's angular z entry takes column 1's
+        plan.velocity.base[1][5] = plan.velocity.base[0][5];
+        let message = run(&description, &model, &functions(&plan)).unwrap_err();
+        assert!(
+            message.contains("entry (row 6, column 2) of the Jacobian (`jacobian`)"),
+            "{message}"
+        );
+
+        let plan = Plan::new(&model);
+        type Corruption = fn(&mut Functions);
+        let cases: [(&str, Corruption); 3] = [
+            ("of the Jacobian (`jacobian`)", |f| {
+                f.velocity.jacobian = swap(&f.velocity.jacobian)
+            }),
+            ("of the tool-frame Jacobian (`jacobian_tool`)", |f| {
+                f.velocity.jacobian_tool = swap(&f.velocity.jacobian_tool)
+            }),
+            ("`forward_with_jacobian`", |f| {
+                f.velocity.forward_with_jacobian = swap(&f.velocity.forward_with_jacobian)
+            }),
+        ];
+        for (what, corrupt) in cases {
+            let mut corrupted = functions(&plan);
+            corrupt(&mut corrupted);
+            let message = run(&description, &model, &corrupted).unwrap_err();
+            assert!(message.contains(what), "{what}: {message}");
+        }
+    }
+
+    /// Swaps the first two entries of the first Jacobian column in `body`.
+    fn swap(body: &proc_macro2::TokenStream) -> proc_macro2::TokenStream {
+        let text = body.to_string();
+        let at = text.find("ArrayStorage ([[").expect("a Jacobian") + "ArrayStorage ([[".len();
+        let rest = &text[at..];
+        let first = rest.find(',').unwrap();
+        let second = rest[first + 1..].find(',').unwrap() + first + 1;
+        format!(
+            "{}{},{},{}",
+            &text[..at],
+            &rest[first + 1..second],
+            &rest[..first],
+            &rest[second + 1..]
+        )
+        .parse()
+        .unwrap()
     }
 
     /// Swaps the first two arguments of the first `Matrix3::new` in `body`: a wrong assembly.

@@ -3,6 +3,8 @@
 
 use nalgebra::{Isometry3, SMatrix, Vector6};
 
+use crate::traits::Jacobian;
+
 use crate::chain::JointCountMismatch;
 use crate::numeric_ik::{self, NumericIkOptions};
 use crate::{Chain, Description, ForwardKinematics, IkError, InverseKinematics, Solutions};
@@ -67,10 +69,44 @@ impl<const N: usize> FixedChain<N> {
 
     /// The geometric Jacobian at `q` (see [`Chain::jacobian`]), on the stack.
     pub fn jacobian(&self, q: &[f64; N]) -> SMatrix<f64, 6, N> {
-        let mut columns = [Vector6::zeros(); N];
-        self.chain.jacobian_columns_unchecked(q, &mut columns);
-        SMatrix::from_fn(|row, col| columns[col][row])
+        self.forward_with_jacobian(q).1
     }
+}
+
+impl<const N: usize> Jacobian<N> for FixedChain<N> {
+    fn jacobian(&self, q: &[f64; N]) -> SMatrix<f64, 6, N> {
+        FixedChain::jacobian(self, q)
+    }
+
+    fn jacobian_tool(&self, q: &[f64; N]) -> SMatrix<f64, 6, N> {
+        let (pose, base) = self.forward_with_jacobian(q);
+        to_tool_frame(&pose, &base)
+    }
+
+    /// The tool pose is the Jacobian pass's own product of the link transforms, the same product
+    /// [`forward`](ForwardKinematics::forward) takes.
+    fn forward_with_jacobian(&self, q: &[f64; N]) -> (Isometry3<f64>, SMatrix<f64, 6, N>) {
+        let mut columns = [Vector6::zeros(); N];
+        let pose = self.chain.jacobian_columns_unchecked(q, &mut columns);
+        (pose, SMatrix::from_fn(|row, col| columns[col][row]))
+    }
+}
+
+/// `base` (a base-frame Jacobian at `pose`) in the tool frame: each half of each column rotated by
+/// the transpose of the pose's rotation.
+pub(crate) fn to_tool_frame<const N: usize>(
+    pose: &Isometry3<f64>,
+    base: &SMatrix<f64, 6, N>,
+) -> SMatrix<f64, 6, N> {
+    let inverse = pose.rotation.inverse();
+    let mut tool = *base;
+    for mut column in tool.column_iter_mut() {
+        let linear = inverse * column.fixed_rows::<3>(0).into_owned();
+        let angular = inverse * column.fixed_rows::<3>(3).into_owned();
+        column.fixed_rows_mut::<3>(0).copy_from(&linear);
+        column.fixed_rows_mut::<3>(3).copy_from(&angular);
+    }
+    tool
 }
 
 impl<const N: usize> ForwardKinematics<N> for FixedChain<N> {

@@ -4,7 +4,7 @@
 
 use core::ops::Deref;
 
-use nalgebra::{Isometry3, Point3};
+use nalgebra::{Isometry3, Point3, SMatrix};
 
 use crate::IkError;
 
@@ -68,4 +68,23 @@ pub trait InversePositionKinematics: ForwardKinematics<6> {
         position: &Point3<f64>,
         current: &[f64; 6],
     ) -> Result<[f64; 6], IkError>;
+}
+
+/// Velocity kinematics of an `N`-joint arm: the geometric Jacobian of the tool point.
+///
+/// Rows are `[v; ω]`, linear velocity first (as Robotics Toolbox's `jacob0`): `J q̇` is the tool
+/// frame origin's velocity and the tool's angular velocity. Column i is `[zᵢ × (p − oᵢ); zᵢ]` for a
+/// revolute joint and `[zᵢ; 0]` for a prismatic one (zᵢ the joint's axis, oᵢ a point on it, p the
+/// tool point), negated for a joint whose variable enters with a minus sign (`theta: -q1`).
+pub trait Jacobian<const N: usize>: ForwardKinematics<N> {
+    /// The Jacobian at `q` in the base frame.
+    fn jacobian(&self, q: &[f64; N]) -> SMatrix<f64, 6, N>;
+
+    /// The Jacobian at `q` in the tool frame (Robotics Toolbox's `jacobe`): both halves of every
+    /// column rotated by Rᵀ, R the tool pose's rotation.
+    fn jacobian_tool(&self, q: &[f64; N]) -> SMatrix<f64, 6, N>;
+
+    /// The tool pose and the base-frame Jacobian at `q`, from one set of sines and cosines; each
+    /// equals what [`forward`](ForwardKinematics::forward) and [`jacobian`](Self::jacobian) return.
+    fn forward_with_jacobian(&self, q: &[f64; N]) -> (Isometry3<f64>, SMatrix<f64, 6, N>);
 }

@@ -4,6 +4,7 @@
 mod description;
 mod docs;
 mod straight_line;
+mod velocity;
 
 pub use straight_line::Body;
 
@@ -103,6 +104,8 @@ pub struct Bodies {
     /// `forward_parts_sin_cos`: the tool pose from the joints' sines and cosines (`None` for an
     /// arm with a prismatic joint).
     pub forward_sin_cos: Option<Body>,
+    /// The Jacobian functions, complete.
+    pub velocity: velocity::Bodies,
 }
 
 impl Bodies {
@@ -113,6 +116,7 @@ impl Bodies {
             frames: straight_line::body(&plan.frames),
             links: straight_line::body(&plan.links),
             forward_sin_cos: straight_line::body_from_sin_cos(&plan.forward),
+            velocity: velocity::Bodies::new(&plan.velocity),
         }
     }
 }
@@ -129,6 +133,8 @@ pub struct Functions {
     pub frames: TokenStream,
     /// `link_transforms(q)`.
     pub link_transforms: TokenStream,
+    /// `jacobian(q)`, `jacobian_tool(q)`, `forward_with_jacobian(q)`.
+    pub velocity: velocity::Bodies,
 }
 
 impl Functions {
@@ -163,6 +169,7 @@ impl Functions {
                 .map(|body| pose_body(body, parts)),
             frames: pose_body(&bodies.frames, isometries),
             link_transforms: pose_body(&bodies.links, isometries),
+            velocity: bodies.velocity.clone(),
         }
     }
 }
@@ -208,6 +215,12 @@ pub fn forward(
     });
     let frames_body = &functions.frames;
     let links_body = &functions.link_transforms;
+    let velocity_items = velocity::items(
+        ident,
+        model.dof,
+        &plan.velocity.counts(),
+        &functions.velocity,
+    );
 
     let overview = docs::overview(&description.name, file, &counts);
     let links_doc = docs::link_transforms(&model.shown);
@@ -276,6 +289,8 @@ pub fn forward(
                 )
             }
         }
+
+        #velocity_items
     };
 
     let description_tokens = description::tokens(description);

@@ -66,16 +66,35 @@ pub fn body_from_sin_cos(program: &Program) -> Option<Body> {
 }
 
 fn body_with(program: &Program, trig: Trig) -> Body {
-    let graph = &program.graph;
     let roots = program.roots();
-    let reachable = graph.reachable(&roots);
+    let (statements, flat) = emit(&program.graph, &roots, trig);
+    let mut flat = flat.into_iter();
+    let entries = program
+        .outputs
+        .iter()
+        .map(|_| std::array::from_fn(|_| flat.next().expect("twelve entries per output")))
+        .collect();
+    Body {
+        statements,
+        entries,
+    }
+}
+
+/// Emits the nodes `roots` of `graph` as straight-line code over `q: &[f64; N]`: the statements,
+/// and one expression per root, in order.
+pub fn roots_body(graph: &Graph, roots: &[NodeId]) -> (TokenStream, Vec<TokenStream>) {
+    emit(graph, roots, Trig::FromJoints)
+}
+
+fn emit(graph: &Graph, roots: &[NodeId], trig: Trig) -> (TokenStream, Vec<TokenStream>) {
+    let reachable = graph.reachable(roots);
     let mut uses: HashMap<NodeId, usize> = HashMap::new();
     for &id in &reachable {
         for child in graph.children(id) {
             *uses.entry(child).or_default() += 1;
         }
     }
-    for &root in &roots {
+    for &root in roots {
         *uses.entry(root).or_default() += 1;
     }
 
@@ -101,15 +120,8 @@ fn body_with(program: &Program, trig: Trig) -> Body {
             emitter.bound.insert(id, name);
         }
     }
-    let entries = program
-        .outputs
-        .iter()
-        .map(|t| t.entries().map(|id| emitter.expression(id).0))
-        .collect();
-    Body {
-        statements,
-        entries,
-    }
+    let entries = roots.iter().map(|&id| emitter.expression(id).0).collect();
+    (statements, entries)
 }
 
 impl Emitter<'_> {

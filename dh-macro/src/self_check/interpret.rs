@@ -30,7 +30,23 @@ impl Compiled {
             return Err(unsupported("a function body without a result expression"));
         };
         let entries = match &result {
+            // `forward_with_jacobian`: `(Self::isometry(..), SMatrix::from_array_storage(..))`
+            syn::Expr::Tuple(tuple)
+                if matches!(tuple.elems.first(), Some(syn::Expr::Call(call))
+                    if is_path(&call.func, &["Self", "isometry"], false)) =>
+            {
+                let mut elements = tuple.elems.iter();
+                let Some(syn::Expr::Call(pose)) = elements.next() else {
+                    unreachable!("matched above")
+                };
+                let jacobian = jacobian_entries(elements.next())?;
+                if elements.next().is_some() {
+                    return Err(unsupported("a pose and Jacobian tuple of more than two"));
+                }
+                vec![pose_entries(pose.args.iter())?, jacobian]
+            }
             syn::Expr::Tuple(tuple) => vec![pose_entries(tuple.elems.iter())?],
+            syn::Expr::Call(_) => vec![jacobian_entries(Some(&result))?],
             syn::Expr::Array(array) => array
                 .elems
                 .iter()
@@ -45,7 +61,7 @@ impl Compiled {
                 .collect::<Result<Vec<_>, _>>()?,
             _ => {
                 return Err(unsupported(
-                    "a result that is not a pose or an array of poses",
+                    "a result that is not a pose, an array of poses or a Jacobian",
                 ))
             }
         };
@@ -84,7 +100,31 @@ impl Compiled {
         self.execute(q, &[])
     }
 
+    /// Runs the body at joint values `q`: every output's entries in the order the result lists them
+    /// (a pose row-major, translation last in each row; a Jacobian column-major).
+    pub fn run_values(&self, q: &[f64]) -> Result<Vec<Vec<f64>>, String> {
+        self.values(q, &[])
+    }
+
     fn execute(&self, q: &[f64], sin_cos: &[(f64, f64)]) -> Result<Vec<[[f64; 4]; 3]>, String> {
+        self.values(q, sin_cos)?
+            .into_iter()
+            .map(|output| {
+                let mut matrix = [[0.0; 4]; 3];
+                if output.len() != 12 {
+                    return Err(unsupported(
+                        "a result that is not a pose where one was expected",
+                    ));
+                }
+                for (n, value) in output.into_iter().enumerate() {
+                    matrix[n / 4][n % 4] = value;
+                }
+                Ok(matrix)
+            })
+            .collect()
+    }
+
+    fn values(&self, q: &[f64], sin_cos: &[(f64, f64)]) -> Result<Vec<Vec<f64>>, String> {
         let mut machine = Machine {
             q,
             sin_cos,
@@ -95,13 +135,7 @@ impl Compiled {
         }
         self.entries
             .iter()
-            .map(|output| {
-                let mut matrix = [[0.0; 4]; 3];
-                for (n, expression) in output.iter().enumerate() {
-                    matrix[n / 4][n % 4] = machine.eval(expression)?;
-                }
-                Ok(matrix)
-            })
+            .map(|output| output.iter().map(|e| machine.eval(e)).collect())
             .collect()
     }
 }
@@ -139,6 +173,52 @@ fn pose_entries<'a>(
     for row in 0..3 {
         entries.extend(rotation[3 * row..3 * row + 3].iter().cloned());
         entries.push(translation[row].clone());
+    }
+    Ok(entries)
+}
+
+/// The entries, column by column, of
+/// `::dh_runtime::nalgebra::SMatrix::from_array_storage(::dh_runtime::nalgebra::ArrayStorage([[..6], ..]))`.
+fn jacobian_entries(expression: Option<&syn::Expr>) -> Result<Vec<syn::Expr>, String> {
+    let not_a_jacobian = || {
+        unsupported(
+            "a Jacobian that is not `::dh_runtime::nalgebra::SMatrix::from_array_storage(\
+             ::dh_runtime::nalgebra::ArrayStorage([[..], ..]))` of six-entry columns",
+        )
+    };
+    let Some(syn::Expr::Call(outer)) = expression else {
+        return Err(not_a_jacobian());
+    };
+    if !is_path(
+        &outer.func,
+        &["dh_runtime", "nalgebra", "SMatrix", "from_array_storage"],
+        true,
+    ) || outer.args.len() != 1
+    {
+        return Err(not_a_jacobian());
+    }
+    let syn::Expr::Call(storage) = &outer.args[0] else {
+        return Err(not_a_jacobian());
+    };
+    if !is_path(
+        &storage.func,
+        &["dh_runtime", "nalgebra", "ArrayStorage"],
+        true,
+    ) || storage.args.len() != 1
+    {
+        return Err(not_a_jacobian());
+    }
+    let syn::Expr::Array(columns) = &storage.args[0] else {
+        return Err(not_a_jacobian());
+    };
+    let mut entries = Vec::new();
+    for column in &columns.elems {
+        match column {
+            syn::Expr::Array(column) if column.elems.len() == 6 => {
+                entries.extend(column.elems.iter().cloned());
+            }
+            _ => return Err(not_a_jacobian()),
+        }
     }
     Ok(entries)
 }

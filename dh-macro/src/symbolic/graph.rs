@@ -46,7 +46,7 @@ pub struct Counts {
 }
 
 /// The expression graph.
-#[derive(Debug, Default)]
+#[derive(Debug, Default, Clone)]
 pub struct Graph {
     nodes: Vec<Node>,
     index: HashMap<Node, NodeId>,

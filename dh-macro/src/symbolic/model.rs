@@ -40,6 +40,11 @@ pub struct Named {
 pub struct Model {
     /// Number of joints.
     pub dof: usize,
+    /// The DH convention: where each joint's axis lies (modified: z of frame i, after its link
+    /// transform; standard: z of frame i − 1, before it).
+    pub convention: Convention,
+    /// Each joint's kind and the sign of its variable (`theta: -q1` turns against the axis).
+    pub joints: Vec<(JointKind, f64)>,
     /// The fixed transform before the first joint.
     pub base: Transform,
     /// One transform per DH row, frame `i` to frame `i + 1`.
@@ -78,6 +83,12 @@ impl Model {
         let shown = shown_transforms(description, &links, &base);
         Model {
             dof,
+            convention,
+            joints: description
+                .joints
+                .iter()
+                .map(|j| (j.kind, j.sign))
+                .collect(),
             base,
             links,
             tool,

@@ -4,8 +4,10 @@
 //! last, so constant rotations cost nothing), associated in the order that needs the fewest operations
 //! (a matrix-chain search over the actual, simplified and shared graph).
 
+use dh_runtime::{Convention, JointKind};
+
 use super::frame::NodeTransform;
-use super::graph::{Counts, Graph};
+use super::graph::{Counts, Graph, NodeId};
 use super::model::{product, Model};
 
 /// One generated function: a graph and the transforms it returns.
@@ -29,7 +31,39 @@ impl Program {
     }
 }
 
-/// The graphs of `forward`, `frames` and `link_transforms`.
+/// One Jacobian column, `[v; ω]`: linear-velocity entries, then angular.
+pub type Column = [NodeId; 6];
+
+/// The velocity kinematics: the tool pose of `forward` and the geometric Jacobian, in one graph.
+///
+/// The graph is the forward program's, extended: the pose's nodes are the very nodes `forward_parts`
+/// evaluates (so `forward_with_jacobian` returns bit for bit what `forward` and `jacobian` return),
+/// and the joint frames the columns need share every sine, cosine and subexpression with it.
+#[derive(Debug)]
+pub struct Velocity {
+    /// The shared expression graph.
+    pub graph: Graph,
+    /// The tool pose, the forward program's output.
+    pub pose: NodeTransform,
+    /// The Jacobian in the base frame, one column per joint.
+    pub base: Vec<Column>,
+    /// The Jacobian in the tool frame (each half of a column rotated by the tool rotation's transpose).
+    pub tool: Vec<Column>,
+}
+
+impl Velocity {
+    /// Every entry of `columns`, column by column (column-major, as nalgebra stores a matrix).
+    pub fn entries(columns: &[Column]) -> Vec<NodeId> {
+        columns.iter().flatten().copied().collect()
+    }
+
+    /// What evaluating the base-frame Jacobian alone costs.
+    pub fn counts(&self) -> Counts {
+        self.graph.counts(&Self::entries(&self.base))
+    }
+}
+
+/// The graphs of `forward`, `frames`, `link_transforms` and the Jacobians.
 #[derive(Debug)]
 pub struct Plan {
     /// The tool pose (one output).
@@ -38,17 +72,114 @@ pub struct Plan {
     pub frames: Program,
     /// Each link transform (`dof` outputs).
     pub links: Program,
+    /// The tool pose with the Jacobians.
+    pub velocity: Velocity,
 }
 
 impl Plan {
-    /// Plans the three functions of `model`.
+    /// Plans the functions of `model`.
     pub fn new(model: &Model) -> Self {
+        let forward = forward(model);
+        let velocity = velocity(model, &forward);
         Plan {
-            forward: forward(model),
+            forward,
             frames: frames(model),
             links: links(model),
+            velocity,
         }
     }
+}
+
+/// The Jacobians on top of `forward`'s graph. Column i is `[zᵢ × (p − oᵢ); zᵢ]` for a revolute
+/// joint and `[zᵢ; 0]` for a prismatic one (zᵢ the joint's axis, oᵢ a point on it, p the tool
+/// point), negated for a joint whose variable enters with a minus sign; the tool-frame Jacobian
+/// rotates both halves by Rᵀ, R the tool rotation.
+fn velocity(model: &Model, forward: &Program) -> Velocity {
+    let mut graph = forward.graph.clone();
+    let pose = forward.outputs[0];
+    // base · T_0_k for k = 0..=N, built group by group like `frames`, so that a run of parallel axes
+    // keeps its sum angle
+    let mut frames = vec![NodeTransform::from_transform(&mut graph, &model.base)];
+    for range in &model.groups {
+        let before_group = *frames.last().expect("the base is there");
+        for end in range.clone() {
+            let partial = product(&model.links[range.start..=end]);
+            let partial = NodeTransform::from_transform(&mut graph, &partial);
+            frames.push(NodeTransform::mul(&mut graph, &before_group, &partial));
+        }
+    }
+    let tip = pose.translation;
+    let base: Vec<Column> = model
+        .joints
+        .iter()
+        .enumerate()
+        .map(|(i, &(kind, sign))| {
+            let frame = match model.convention {
+                Convention::Modified => frames[i + 1],
+                Convention::Standard => frames[i],
+            };
+            let axis = frame.rotation.map(|row| row[2]);
+            let zero = graph.constant(0.0);
+            let (linear, angular) = match kind {
+                JointKind::Revolute => {
+                    let lever: [NodeId; 3] =
+                        std::array::from_fn(|k| graph.sub(tip[k], frame.translation[k]));
+                    (cross(&mut graph, axis, lever), axis)
+                }
+                JointKind::Prismatic => (axis, [zero; 3]),
+            };
+            let column = [linear, angular].concat();
+            std::array::from_fn(|k| {
+                if sign < 0.0 {
+                    graph.neg(column[k])
+                } else {
+                    column[k]
+                }
+            })
+        })
+        .collect();
+    let transposed: [[NodeId; 3]; 3] = std::array::from_fn(|i| pose.rotation.map(|row| row[i]));
+    let tool = base
+        .iter()
+        .map(|column| {
+            let [v0, v1, v2, w0, w1, w2] = *column;
+            let (v, w) = ([v0, v1, v2], [w0, w1, w2]);
+            let rotate = |graph: &mut Graph, x: [NodeId; 3], k: usize| dot(graph, transposed[k], x);
+            std::array::from_fn(|k| {
+                if k < 3 {
+                    rotate(&mut graph, v, k)
+                } else {
+                    rotate(&mut graph, w, k - 3)
+                }
+            })
+        })
+        .collect();
+    Velocity {
+        graph,
+        pose,
+        base,
+        tool,
+    }
+}
+
+/// `a × b`.
+fn cross(graph: &mut Graph, a: [NodeId; 3], b: [NodeId; 3]) -> [NodeId; 3] {
+    std::array::from_fn(|k| {
+        let (i, j) = ((k + 1) % 3, (k + 2) % 3);
+        let left = graph.mul(a[i], b[j]);
+        let right = graph.mul(a[j], b[i]);
+        graph.sub(left, right)
+    })
+}
+
+/// `a · b`; zero terms cost nothing.
+fn dot(graph: &mut Graph, a: [NodeId; 3], b: [NodeId; 3]) -> NodeId {
+    let mut sum = graph.constant(0.0);
+    for k in 0..3 {
+        let p = graph.mul(a[k], b[k]);
+        sum = graph.add(sum, p);
+    }
+    sum
 }
 
 fn forward(model: &Model) -> Program {
