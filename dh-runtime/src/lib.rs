@@ -37,6 +37,7 @@ mod traits;
 pub mod trig;
 #[cfg(feature = "loader")]
 pub mod urdf;
+pub mod velocity;
 
 pub use chain::{Chain, JointCountMismatch};
 pub use description::{Convention, Description, Elementary, IkMode, Joint, JointKind, Limits};

@@ -4,7 +4,9 @@
 
 use core::ops::Deref;
 
-use nalgebra::{Isometry3, Point3, SMatrix};
+use nalgebra::{Isometry3, Point3, SMatrix, SVector, Vector6};
+
+use crate::velocity::{self, Damping, Decomposition, VelocityError};
 
 use crate::IkError;
 
@@ -87,4 +89,42 @@ pub trait Jacobian<const N: usize>: ForwardKinematics<N> {
     /// The tool pose and the base-frame Jacobian at `q`, from one set of sines and cosines; each
     /// equals what [`forward`](ForwardKinematics::forward) and [`jacobian`](Self::jacobian) return.
     fn forward_with_jacobian(&self, q: &[f64; N]) -> (Isometry3<f64>, SMatrix<f64, 6, N>);
+
+    /// The singular value decomposition of the base-frame Jacobian at `q` (see
+    /// [`Decomposition`]); a non-finite joint value is [`VelocityError::InvalidJoints`].
+    fn jacobian_decomposition(&self, q: &[f64; N]) -> Result<Decomposition<N>, VelocityError> {
+        if !velocity::all_finite(q) {
+            return Err(VelocityError::InvalidJoints);
+        }
+        Ok(Decomposition::new(&self.jacobian(q)))
+    }
+
+    /// Yoshikawa's manipulability √det(J Jᵀ) at `q`: 0 at a singularity.
+    fn manipulability(&self, q: &[f64; N]) -> Result<f64, VelocityError> {
+        Ok(self.jacobian_decomposition(q)?.manipulability())
+    }
+
+    /// The Jacobian's singular values at `q`, largest first (see
+    /// [`Decomposition::singular_values`]).
+    fn singular_values(&self, q: &[f64; N]) -> Result<[f64; 6], VelocityError> {
+        Ok(self.jacobian_decomposition(q)?.singular_values())
+    }
+
+    /// The joint velocity that produces `twist` (`[v; ω]` of the tool in the base frame) at `q`,
+    /// by damped least squares with the rule of [`Damping`]: exact away from singularities,
+    /// finite at them.
+    fn joint_velocity(
+        &self,
+        q: &[f64; N],
+        twist: &Vector6<f64>,
+        damping: Damping,
+    ) -> Result<SVector<f64, N>, VelocityError> {
+        if !velocity::all_finite(twist.as_slice()) {
+            return Err(VelocityError::InvalidTwist);
+        }
+        velocity::check_damping(&damping)?;
+        Ok(self
+            .jacobian_decomposition(q)?
+            .joint_velocity(twist, &damping))
+    }
 }
