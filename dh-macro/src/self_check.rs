@@ -106,6 +106,15 @@ fn check_at(chain: &Chain, model: &Model, programs: &Programs, q: &[f64]) -> Res
         q,
     )?;
     check_jacobians(chain, programs, &end, q)?;
+    if let Some(jacobian) = &model.jacobian {
+        let reference = chain.jacobian(q).map_err(|e| e.to_string())?;
+        compare_jacobian(
+            "the symbolic Jacobian (`SYMBOLIC_JACOBIAN_TEXT`)",
+            &jacobian.eval(q),
+            &reference,
+            q,
+        )?;
+    }
     for shown in &model.shown {
         let reference = match &shown.reference {
             Reference::Link(i) => links[*i],

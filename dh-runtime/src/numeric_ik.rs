@@ -82,6 +82,107 @@ impl Default for NumericIkOptions {
     }
 }
 
+/// What the solver evaluates: the tool pose, and the pose with the geometric Jacobian's columns.
+///
+/// [`Chain`] is one (its product of DH matrices); [`Generated`] is a generated robot's
+/// straight-line `forward` and `forward_with_jacobian` over its chain's description.
+pub trait Model {
+    /// The joints (kinds and limits), base to tip.
+    fn joints(&self) -> &[crate::Joint];
+
+    /// The tool pose at `q` (of the model's length).
+    fn pose(&self, q: &[f64]) -> Isometry3<f64>;
+
+    /// The tool pose at `q`, writing the Jacobian's columns (`[v; ω]`, base frame) into `columns`.
+    fn pose_and_columns(&self, q: &[f64], columns: &mut [Vector6<f64>]) -> Isometry3<f64>;
+}
+
+impl Model for Chain {
+    fn joints(&self) -> &[crate::Joint] {
+        &self.description().joints
+    }
+
+    fn pose(&self, q: &[f64]) -> Isometry3<f64> {
+        self.end_pose_unchecked(q)
+    }
+
+    fn pose_and_columns(&self, q: &[f64], columns: &mut [Vector6<f64>]) -> Isometry3<f64> {
+        self.jacobian_columns_unchecked(q, columns)
+    }
+}
+
+/// A generated robot (any [`Jacobian`](crate::Jacobian)) as the solver's [`Model`], with the
+/// joints of its description: the solver then runs on the straight-line pose and Jacobian.
+#[derive(Debug, Clone, Copy)]
+pub struct Generated<'a, R, const N: usize> {
+    /// The robot.
+    pub robot: &'a R,
+    /// Its joints, base to tip (`Robot::DESCRIPTION.joints`).
+    pub joints: &'a [crate::Joint],
+}
+
+impl<R: crate::Jacobian<N>, const N: usize> Generated<'_, R, N> {
+    fn array(q: &[f64]) -> [f64; N] {
+        let mut array = [0.0; N];
+        array.copy_from_slice(q);
+        array
+    }
+}
+
+impl<R: crate::Jacobian<N>, const N: usize> Model for Generated<'_, R, N> {
+    fn joints(&self) -> &[crate::Joint] {
+        self.joints
+    }
+
+    fn pose(&self, q: &[f64]) -> Isometry3<f64> {
+        self.robot.forward(&Self::array(q))
+    }
+
+    fn pose_and_columns(&self, q: &[f64], columns: &mut [Vector6<f64>]) -> Isometry3<f64> {
+        let (pose, jacobian) = self.robot.forward_with_jacobian(&Self::array(q));
+        for (column, source) in columns.iter_mut().zip(jacobian.column_iter()) {
+            *column = source.into_owned();
+        }
+        pose
+    }
+}
+
+/// [`inverse_nearest`] on a generated robot's own pose and Jacobian ([`Generated`]): the same
+/// iteration, with the straight-line code in place of the chain's products. `joints` must be the
+/// robot's (`Robot::DESCRIPTION.joints`; of length `N`, or [`IkError::InvalidJoints`]).
+pub fn inverse_nearest_generated<R: crate::Jacobian<N>, const N: usize>(
+    robot: &R,
+    joints: &[crate::Joint],
+    pose: &Isometry3<f64>,
+    current: &[f64; N],
+    options: &NumericIkOptions,
+) -> Result<[f64; N], IkError> {
+    check_model_len::<N>(joints.len())?;
+    nearest(&Generated { robot, joints }, pose, current, options)
+}
+
+/// [`inverse`] on a generated robot's own pose and Jacobian (see [`inverse_nearest_generated`]).
+pub fn inverse_generated<R: crate::Jacobian<N>, const N: usize>(
+    robot: &R,
+    joints: &[crate::Joint],
+    pose: &Isometry3<f64>,
+    options: &NumericIkOptions,
+) -> Result<Solutions<N, NUMERIC_CAPACITY>, IkError> {
+    check_model_len::<N>(joints.len())?;
+    all(&Generated { robot, joints }, pose, options)
+}
+
+fn check_model_len<const N: usize>(dof: usize) -> Result<(), IkError> {
+    if dof != N {
+        return Err(crate::chain::JointCountMismatch {
+            expected: dof,
+            found: N,
+        }
+        .into());
+    }
+    Ok(())
+}
+
 /// The fixed seed of the generator behind [`inverse`]'s starting points: the same pose always gives
 /// the same solutions in the same order.
 const SEED_STREAM: u64 = 0x5EED_0FD4_1C5E_ED00;
@@ -125,12 +226,21 @@ pub fn inverse_nearest<const N: usize>(
     options: &NumericIkOptions,
 ) -> Result<[f64; N], IkError> {
     chain.check_len(current)?;
+    nearest(chain, pose, current, options)
+}
+
+fn nearest<const N: usize>(
+    model: &impl Model,
+    pose: &Isometry3<f64>,
+    current: &[f64; N],
+    options: &NumericIkOptions,
+) -> Result<[f64; N], IkError> {
     validate(pose)?;
     check_joints(current)?;
     let mut q = *current;
     let mut work = StackWork::<N>::new();
     solve(
-        chain,
+        model,
         pose,
         &mut q,
         &mut work.as_work(),
@@ -155,15 +265,17 @@ pub fn inverse<const N: usize>(
     pose: &Isometry3<f64>,
     options: &NumericIkOptions,
 ) -> Result<Solutions<N, NUMERIC_CAPACITY>, IkError> {
-    if chain.dof() != N {
-        return Err(crate::chain::JointCountMismatch {
-            expected: chain.dof(),
-            found: N,
-        }
-        .into());
-    }
+    check_model_len::<N>(chain.dof())?;
+    all(chain, pose, options)
+}
+
+fn all<const N: usize>(
+    model: &impl Model,
+    pose: &Isometry3<f64>,
+    options: &NumericIkOptions,
+) -> Result<Solutions<N, NUMERIC_CAPACITY>, IkError> {
     validate(pose)?;
-    let joints = &chain.description().joints;
+    let joints = model.joints();
     let mut rng = SplitMix64::new(SEED_STREAM);
     let mut work = StackWork::<N>::new();
     let mut solutions = Solutions::new();
@@ -176,7 +288,7 @@ pub fn inverse<const N: usize>(
             *value = rng.uniform(lower, upper);
         }
         match solve(
-            chain,
+            model,
             pose,
             &mut q,
             &mut work.as_work(),
@@ -191,7 +303,7 @@ pub fn inverse<const N: usize>(
                 }
                 let known = solutions
                     .iter()
-                    .any(|s| same_solution(chain, s, &q, options.distinct_tolerance));
+                    .any(|s| same_solution(joints, s, &q, options.distinct_tolerance));
                 if !known && !solutions.push(q) {
                     break;
                 }
@@ -336,26 +448,26 @@ const STALL_RATIO: f64 = 0.5;
 
 /// Iterates `q` (already of the chain's length) towards `target`; on success `q` holds the solution.
 fn solve(
-    chain: &Chain,
+    model: &impl Model,
     target: &Isometry3<f64>,
     q: &mut [f64],
     work: &mut Work<'_>,
     options: &NumericIkOptions,
     patience: Patience,
 ) -> Result<usize, IkError> {
-    let joints = &chain.description().joints;
+    let joints = model.joints();
     for (value, joint) in q.iter_mut().zip(joints.iter()) {
         *value = clamp_to(joint.limits, *value);
     }
     let weights = row_weights(options);
-    let mut pose = chain.jacobian_columns_unchecked(q, work.columns);
+    let mut pose = model.pose_and_columns(q, work.columns);
     let mut error = PoseError::new(target, &pose, options);
     let mut damping = options.initial_damping.max(MIN_DAMPING);
     let mut iterations = 0;
     let mut window_start_cost = error.cost();
     loop {
         if error.converged(options) {
-            polish(chain, target, q, work, options, error);
+            polish(model, target, q, work, options, error);
             return Ok(iterations);
         }
         let stalled = patience == Patience::GiveUpOnStall
@@ -394,11 +506,11 @@ fn solve(
         for (i, joint) in joints.iter().enumerate() {
             work.candidate[i] = clamp_to(joint.limits, q[i] + work.step[i]);
         }
-        let candidate_pose = chain.end_pose_unchecked(work.candidate);
+        let candidate_pose = model.pose(work.candidate);
         let candidate_error = PoseError::new(target, &candidate_pose, options);
         if candidate_error.cost() < error.cost() {
             q.copy_from_slice(work.candidate);
-            pose = chain.jacobian_columns_unchecked(q, work.columns);
+            pose = model.pose_and_columns(q, work.columns);
             error = PoseError::new(target, &pose, options);
             damping = (damping * 0.2).max(MIN_DAMPING);
         } else {
@@ -411,14 +523,14 @@ fn solve(
 /// smallest singular value; a few nearly undamped steps (quadratic convergence) take it to rounding
 /// level, for a negligible cost. Steps that would not lower the error are not taken.
 fn polish(
-    chain: &Chain,
+    model: &impl Model,
     target: &Isometry3<f64>,
     q: &mut [f64],
     work: &mut Work<'_>,
     options: &NumericIkOptions,
     mut error: PoseError,
 ) {
-    let joints = &chain.description().joints;
+    let joints = model.joints();
     let weights = row_weights(options);
     for _ in 0..POLISH_STEPS {
         work.free.fill(true);
@@ -428,13 +540,13 @@ fn polish(
         for (i, joint) in joints.iter().enumerate() {
             work.candidate[i] = clamp_to(joint.limits, q[i] + work.step[i]);
         }
-        let candidate_pose = chain.end_pose_unchecked(work.candidate);
+        let candidate_pose = model.pose(work.candidate);
         let candidate_error = PoseError::new(target, &candidate_pose, options);
         if !(candidate_error.cost() < error.cost() && candidate_error.converged(options)) {
             return;
         }
         q.copy_from_slice(work.candidate);
-        chain.jacobian_columns_unchecked(q, work.columns);
+        model.pose_and_columns(q, work.columns);
         error = candidate_error;
     }
 }
@@ -542,10 +654,8 @@ fn is_unlimited_revolute(kind: JointKind, limits: Option<Limits>) -> bool {
 }
 
 /// Whether two solutions agree in every joint within `tolerance` (unlimited revolute joints modulo 2π).
-fn same_solution(chain: &Chain, a: &[f64], b: &[f64], tolerance: f64) -> bool {
-    chain
-        .description()
-        .joints
+fn same_solution(joints: &[crate::Joint], a: &[f64], b: &[f64], tolerance: f64) -> bool {
+    joints
         .iter()
         .zip(a.iter().zip(b.iter()))
         .all(|(joint, (x, y))| {

@@ -4,7 +4,8 @@
 //! serial chain and rs-opw-kinematics' `Jacobian::new` (finite differences: one extra pose per
 //! joint) for the KR210; the same generated and numeric contenders for the 7-joint KUKA iiwa 14
 //! (neither peer models it: rs-opw is 6-joint OPW only, and `robots/benches/peers` builds `k` for
-//! the KR210 alone).
+//! the KR210 alone). `iiwa14_numeric_ik` times the numeric solver of `ik: numeric` robots on the
+//! generated pose and Jacobian (now) and on the numeric chain (before), from the same seeds.
 //!
 //! Run with `cargo bench -p robots --bench jacobian`, or `robots/benches/report jacobian` for the
 //! table of `robots/README-benchmarks.md`. One iteration evaluates all 64 vectors.
@@ -13,8 +14,11 @@ use std::hint::black_box;
 use std::time::Duration;
 
 use criterion::{criterion_group, criterion_main, BenchmarkGroup, Criterion, Throughput};
+use dh_runtime::numeric_ik::{self, NumericIkOptions};
 use dh_runtime::rng::SplitMix64;
-use dh_runtime::{check, Chain, Description, FixedChain, ForwardKinematics, Jacobian};
+use dh_runtime::{
+    check, Chain, Description, FixedChain, ForwardKinematics, InverseKinematics, Jacobian,
+};
 use robots::{Iiwa14, Kr210};
 
 #[allow(dead_code)]
@@ -117,6 +121,42 @@ fn iiwa14(c: &mut Criterion) {
     let mut group = c.benchmark_group("iiwa14_jacobian");
     group.throughput(Throughput::Elements(POSES as u64));
     common(&mut group, &Iiwa14, &description, &joints);
+    group.finish();
+
+    // The numeric solver of `ik: numeric` robots, before (on the chain's products) and after (on the
+    // generated pose and Jacobian): the same Levenberg–Marquardt iteration from the same seeds, up to
+    // 0.05 rad off the joints that reached each pose.
+    let chain = Chain::new(&description);
+    let poses: Vec<_> = joints.iter().map(|q| Iiwa14.forward(q)).collect();
+    let mut rng = SplitMix64::new(0x5EED);
+    let seeds: Vec<[f64; 7]> = joints
+        .iter()
+        .map(|q| q.map(|v| v + rng.uniform(-0.05, 0.05)))
+        .collect();
+    let options = NumericIkOptions::DEFAULT;
+    let mut group = c.benchmark_group("iiwa14_numeric_ik");
+    group.throughput(Throughput::Elements(POSES as u64));
+    group.bench_function("generated_inverse_nearest", |b| {
+        // what `Iiwa14.inverse_nearest` runs now
+        b.iter(|| {
+            for (pose, seed) in poses.iter().zip(&seeds) {
+                let _ = black_box(Iiwa14.inverse_nearest(black_box(pose), black_box(seed)));
+            }
+        })
+    });
+    group.bench_function("chain_inverse_nearest", |b| {
+        // what it ran before: the same solver on the numeric chain
+        b.iter(|| {
+            for (pose, seed) in poses.iter().zip(&seeds) {
+                let _ = black_box(numeric_ik::inverse_nearest(
+                    &chain,
+                    black_box(pose),
+                    black_box(seed),
+                    &options,
+                ));
+            }
+        })
+    });
     group.finish();
 }
 

@@ -156,6 +156,39 @@ pub struct Backends {
     pub reference: &'static str,
 }
 
+/// What [`Robot::velocity`] returns.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Velocity {
+    /// The 6 × N Jacobian, rows `[v; ω]`.
+    pub jacobian: dh_runtime::nalgebra::DMatrix<f64>,
+    /// The min(6, N) meaningful singular values, largest first.
+    pub singular_values: Vec<f64>,
+    /// Yoshikawa's manipulability (their product).
+    pub manipulability: f64,
+}
+
+impl Velocity {
+    /// The Jacobian of `robot` at `q` in the base frame, or in the tool frame with `tool`.
+    pub fn of<const N: usize>(
+        robot: &impl dh_runtime::Jacobian<N>,
+        q: &[f64; N],
+        tool: bool,
+    ) -> Self {
+        let jacobian = if tool {
+            robot.jacobian_tool(q)
+        } else {
+            robot.jacobian(q)
+        };
+        // the singular values do not depend on the frame the Jacobian is written in
+        let decomposition = dh_runtime::velocity::Decomposition::new(&jacobian);
+        Velocity {
+            jacobian: dh_runtime::nalgebra::DMatrix::from_column_slice(6, N, jacobian.as_slice()),
+            singular_values: decomposition.singular_values()[..N.min(6)].to_vec(),
+            manipulability: decomposition.manipulability(),
+        }
+    }
+}
+
 /// A robot, built in or described at run time, whatever its joint count.
 pub trait Robot: Send + Sync {
     /// The short name a tool takes on its command line (`kr210`), or the file's name.
@@ -169,6 +202,10 @@ pub trait Robot: Send + Sync {
 
     /// The tool pose at joint values `q`.
     fn forward(&self, q: &[f64]) -> Result<Isometry3<f64>, RobotError>;
+
+    /// The geometric Jacobian at `q` (base frame, or the tool frame with `tool`) with its singular
+    /// values and manipulability (see [`dh_runtime::Jacobian`]).
+    fn velocity(&self, q: &[f64], tool: bool) -> Result<Velocity, RobotError>;
 
     /// The pose of every frame: the base, each joint frame, and the tool (`dof() + 2` poses).
     fn frames(&self, q: &[f64]) -> Result<Vec<Isometry3<f64>>, RobotError>;

@@ -989,3 +989,75 @@ fn show_and_check_take_a_file() {
     let stderr = run_err(&["check", "--file", &repo("tests/urdf/missing.urdf")]);
     assert!(stderr.contains("cannot read the URDF file"), "{stderr}");
 }
+
+#[test]
+fn jacobian_matches_the_chain_in_both_frames() {
+    let chain = kr210_chain();
+    let q = [0.1, 0.2, -0.3, 0.4, 0.5, 0.6];
+    let args: Vec<String> = q.iter().map(f64::to_string).collect();
+    let mut command = vec!["jacobian", "kr210"];
+    command.extend(args.iter().map(String::as_str));
+    let reference = chain.jacobian(&q).unwrap();
+    let rows = |value: &Value| -> Vec<Vec<f64>> {
+        value["jacobian"]
+            .as_array()
+            .expect("rows")
+            .iter()
+            .map(|row| joints_of(row))
+            .collect()
+    };
+    let mut json_command = command.clone();
+    json_command.push("--json");
+    let base = json(&run_ok(&json_command));
+    assert_eq!(base["frame"], "base");
+    for (i, row) in rows(&base).iter().enumerate() {
+        let expected: Vec<f64> = reference.row(i).iter().copied().collect();
+        assert!(max_difference(row, &expected) < 1e-12, "row {i}: {row:?}");
+    }
+    let singular = joints_of(&base["singular_values"]);
+    assert_eq!(singular.len(), 6);
+    let product: f64 = singular.iter().product();
+    let manipulability = base["manipulability"].as_f64().unwrap();
+    assert!((manipulability - product).abs() < 1e-12);
+    assert!((manipulability - reference.determinant().abs()).abs() < 1e-12);
+
+    json_command.push("--tool");
+    let tool = json(&run_ok(&json_command));
+    assert_eq!(tool["frame"], "tool");
+    let rotation = chain.end_pose(&q).unwrap().rotation.inverse();
+    for j in 0..6 {
+        let column = |value: &Value, rows_from: usize| {
+            let r = rows(value);
+            dh_runtime::nalgebra::Vector3::new(
+                r[rows_from][j],
+                r[rows_from + 1][j],
+                r[rows_from + 2][j],
+            )
+        };
+        for half in [0, 3] {
+            let expected = rotation * column(&base, half);
+            assert!((column(&tool, half) - expected).norm() < 1e-12);
+        }
+    }
+
+    let text = run_ok(&command);
+    assert!(
+        text.contains("geometric Jacobian in the base frame"),
+        "{text}"
+    );
+    assert!(text.contains("manipulability"), "{text}");
+}
+
+#[test]
+fn jacobian_at_the_wrist_singularity_and_bad_input() {
+    let singular = json(&run_ok(&[
+        "jacobian", "kr210", "0.1", "0.2", "-0.3", "0.4", "0", "0.6", "--json",
+    ]));
+    assert!(singular["manipulability"].as_f64().unwrap().abs() < 1e-12);
+    assert!(
+        singular["condition_number"].is_null()
+            || singular["condition_number"].as_f64().unwrap() > 1e12
+    );
+    let error = run_err(&["jacobian", "kr210", "0", "0", "0"]);
+    assert!(error.contains("6"), "{error}");
+}

@@ -309,6 +309,21 @@ pub fn forward(
         "The simplified symbolic matrices, as plain text: each link, the frames and the full chain.\n\n```text\n{text}```"
     );
     let latex_doc = "The same matrices as LaTeX (an `aligned` environment of `bmatrix`es).";
+    let names: Vec<&str> = description.joints.iter().map(|j| j.name.as_ref()).collect();
+    let (jacobian_text, jacobian_latex) = match &model.jacobian {
+        Some(jacobian) => (jacobian.text(&names), jacobian.latex()),
+        None => (
+            "(the symbolic Jacobian is left out: too many terms)\n".to_string(),
+            "% the symbolic Jacobian is left out: too many terms\n".to_string(),
+        ),
+    };
+    let jacobian_text_doc = format!(
+        "The geometric Jacobian of the tool point in the base frame (what `Jacobian::jacobian` \
+         computes), symbolically, column by column, as plain text (checked against the numeric \
+         chain's Jacobian at compile time):\n\n```text\n{jacobian_text}```"
+    );
+    let jacobian_latex_doc =
+        "The same Jacobian as LaTeX (an `aligned` environment of column `bmatrix`es).";
     // The long texts are the value of a call (of `identity`), not a bare literal: rustdoc prints a
     // literal constant's whole value in the user's documentation, a call's not.
     let reference = quote! {
@@ -319,6 +334,10 @@ pub fn forward(
             pub const SYMBOLIC_TEXT: &'static str = ::core::convert::identity(#text);
             #[doc = #latex_doc]
             pub const SYMBOLIC_LATEX: &'static str = ::core::convert::identity(#latex);
+            #[doc = #jacobian_text_doc]
+            pub const SYMBOLIC_JACOBIAN_TEXT: &'static str = ::core::convert::identity(#jacobian_text);
+            #[doc = #jacobian_latex_doc]
+            pub const SYMBOLIC_JACOBIAN_LATEX: &'static str = ::core::convert::identity(#jacobian_latex);
         }
     };
     Forward { code, reference }

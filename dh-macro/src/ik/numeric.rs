@@ -1,6 +1,7 @@
 //! Emission for `ik: numeric`: `InverseKinematics<N>` backed by the runtime's numeric solver on the
-//! robot's [`FixedChain`](dh_runtime::FixedChain) (built from the generated `DESCRIPTION`), seeded
-//! by `current`.
+//! robot's own generated `forward` and `forward_with_jacobian`
+//! ([`numeric_ik::Generated`](dh_runtime::numeric_ik::Generated), with the joints and limits of the
+//! generated `DESCRIPTION`), seeded by `current`. `numeric_chain()` stays for the chain's solver.
 
 use dh_runtime::Description;
 use proc_macro2::TokenStream;
@@ -33,7 +34,12 @@ pub fn emit(description: &Description, ident: &syn::Ident) -> TokenStream {
                 &self,
                 pose: &::dh_runtime::nalgebra::Isometry3<f64>,
             ) -> ::core::result::Result<Self::Solutions, ::dh_runtime::IkError> {
-                ::dh_runtime::InverseKinematics::inverse(&Self::numeric_chain(), pose)
+                ::dh_runtime::numeric_ik::inverse_generated(
+                    self,
+                    &Self::DESCRIPTION.joints,
+                    pose,
+                    &::dh_runtime::numeric_ik::NumericIkOptions::DEFAULT,
+                )
             }
 
             /// As `inverse`: the numeric solver knows no branches.
@@ -41,7 +47,7 @@ pub fn emit(description: &Description, ident: &syn::Ident) -> TokenStream {
                 &self,
                 pose: &::dh_runtime::nalgebra::Isometry3<f64>,
             ) -> ::core::result::Result<Self::Branches, ::dh_runtime::IkError> {
-                ::dh_runtime::InverseKinematics::inverse_branches(&Self::numeric_chain(), pose)
+                ::dh_runtime::InverseKinematics::inverse(self, pose)
             }
 
             /// The solution the numeric solver reaches from `current` (`ik: numeric`; see
@@ -51,7 +57,13 @@ pub fn emit(description: &Description, ident: &syn::Ident) -> TokenStream {
                 pose: &::dh_runtime::nalgebra::Isometry3<f64>,
                 current: &[f64; #n],
             ) -> ::core::result::Result<[f64; #n], ::dh_runtime::IkError> {
-                ::dh_runtime::InverseKinematics::inverse_nearest(&Self::numeric_chain(), pose, current)
+                ::dh_runtime::numeric_ik::inverse_nearest_generated(
+                    self,
+                    &Self::DESCRIPTION.joints,
+                    pose,
+                    current,
+                    &::dh_runtime::numeric_ik::NumericIkOptions::DEFAULT,
+                )
             }
         }
     }

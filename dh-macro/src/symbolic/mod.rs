@@ -4,6 +4,7 @@
 pub mod angle;
 pub mod frame;
 pub mod graph;
+pub mod jacobian;
 pub mod matrix;
 pub mod model;
 pub mod plan;

@@ -6,6 +6,7 @@ use std::ops::Range;
 use dh_runtime::{Convention, Description, Elementary, JointKind};
 
 use super::angle::shift;
+use super::jacobian::SymbolicJacobian;
 use super::matrix::Transform;
 
 /// The most terms a shown frame may have in all its entries; longer frames are left out.
@@ -60,6 +61,8 @@ pub struct Model {
     /// correction, the frames `T_0_i` (i ≥ 2), and the full chain (frames longer than
     /// [`SHOWN_TERMS`] and what follows them are left out).
     pub shown: Vec<Named>,
+    /// The symbolic Jacobian, as shown in the documentation (`None` when it is too long to show).
+    pub jacobian: Option<SymbolicJacobian>,
 }
 
 impl Model {
@@ -81,7 +84,7 @@ impl Model {
         let base = Transform::compose(&description.base);
         let tool = Transform::compose(&description.tool);
         let shown = shown_transforms(description, &links, &base);
-        Model {
+        let mut model = Model {
             dof,
             convention,
             joints: description
@@ -95,7 +98,10 @@ impl Model {
             groups,
             group_transforms,
             shown,
-        }
+            jacobian: None,
+        };
+        model.jacobian = SymbolicJacobian::new(&model);
+        model
     }
 }
 

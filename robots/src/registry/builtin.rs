@@ -2,9 +2,9 @@
 
 use dh_runtime::ik::Plan;
 use dh_runtime::nalgebra::{Isometry3, Point3};
-use dh_runtime::{check, Chain, Description, IkError, IkMode, InverseKinematics};
+use dh_runtime::{check, Chain, Description, IkError, IkMode, InverseKinematics, Jacobian};
 
-use super::{Backends, ForwardCheck, InverseCheck, Robot, RobotError, WRIST_SINGULARITY};
+use super::{Backends, ForwardCheck, InverseCheck, Robot, RobotError, Velocity, WRIST_SINGULARITY};
 
 /// Checks that `q` has `dof` finite values.
 pub(super) fn check_joints(q: &[f64], dof: usize) -> Result<(), RobotError> {
@@ -68,7 +68,11 @@ pub(super) struct Builtin<const N: usize, K> {
     pub(super) texts: Texts,
 }
 
-impl<const N: usize, K: InverseKinematics<N> + Send + Sync> Robot for Builtin<N, K> {
+impl<const N: usize, K: InverseKinematics<N> + Jacobian<N> + Send + Sync> Robot for Builtin<N, K> {
+    fn velocity(&self, q: &[f64], tool: bool) -> Result<Velocity, RobotError> {
+        Ok(Velocity::of(&self.kinematics, &to_array::<N>(q)?, tool))
+    }
+
     fn name(&self) -> &str {
         self.name
     }

@@ -192,6 +192,10 @@ impl<const N: usize> Robot for Runtime<N> {
         }
     }
 
+    fn velocity(&self, q: &[f64], tool: bool) -> Result<super::Velocity, RobotError> {
+        Ok(super::Velocity::of(&self.chain, &to_array::<N>(q)?, tool))
+    }
+
     fn forward(&self, q: &[f64]) -> Result<Isometry3<f64>, RobotError> {
         Ok(dh_runtime::ForwardKinematics::forward(
             &self.chain,

@@ -8,6 +8,7 @@ mod error;
 mod fk;
 mod ik;
 mod import;
+mod jacobian;
 mod list;
 mod output;
 mod plot;
@@ -70,6 +71,26 @@ enum Command {
         /// One value per joint: radians (or degrees with --deg) for revolute joints, metres for prismatic.
         #[arg(allow_negative_numbers = true, value_name = "Q")]
         q: Vec<f64>,
+        /// Read revolute joint values in degrees.
+        #[arg(long)]
+        deg: bool,
+        /// Print JSON instead of text.
+        #[arg(long)]
+        json: bool,
+    },
+    /// The geometric Jacobian at joint values, with its singular values and the manipulability.
+    Jacobian {
+        /// A built-in robot (`dh robots` lists them); leave it out with --file.
+        #[arg(allow_negative_numbers = true)]
+        robot: Option<String>,
+        #[command(flatten)]
+        file: FileArgs,
+        /// One value per joint: radians (or degrees with --deg) for revolute joints, metres for prismatic.
+        #[arg(allow_negative_numbers = true, value_name = "Q")]
+        q: Vec<f64>,
+        /// The Jacobian in the tool frame instead of the base frame.
+        #[arg(long)]
+        tool: bool,
         /// Read revolute joint values in degrees.
         #[arg(long)]
         deg: bool,
@@ -217,21 +238,19 @@ fn run(command: Command) -> Result<ExitCode, CliError> {
             deg,
             json,
         } => {
-            let (robot, first) = robot_arg::first_positional(robot, &file);
-            let mut values = Vec::with_capacity(q.len() + 1);
-            if let Some(word) = first {
-                values.push(word.parse::<f64>().map_err(|_| {
-                    CliError::Usage(format!(
-                        "with --file, give no robot name: `{word}` is not a joint value"
-                    ))
-                })?);
-            }
-            values.extend(q);
-            if values.is_empty() {
-                return Err(CliError::Usage("give one joint value per joint".into()));
-            }
-            let robot = robot_arg::select(robot.as_deref(), &file)?;
+            let (robot, values) = joint_values(robot, &file, q)?;
             fk::run(robot.as_ref(), &values, angle_unit(deg), json)
+        }
+        Command::Jacobian {
+            robot,
+            file,
+            q,
+            tool,
+            deg,
+            json,
+        } => {
+            let (robot, values) = joint_values(robot, &file, q)?;
+            jacobian::run(robot.as_ref(), &values, angle_unit(deg), tool, json)
         }
         Command::Ik {
             robot,
@@ -316,6 +335,29 @@ fn run(command: Command) -> Result<ExitCode, CliError> {
             json,
         ),
     }
+}
+
+/// The robot and the joint values of a command that takes `ROBOT Q1 … QN` (with --file, the first
+/// positional is a joint value).
+fn joint_values(
+    robot: Option<String>,
+    file: &FileArgs,
+    q: Vec<f64>,
+) -> Result<(Box<dyn robots::registry::Robot>, Vec<f64>), CliError> {
+    let (robot, first) = robot_arg::first_positional(robot, file);
+    let mut values = Vec::with_capacity(q.len() + 1);
+    if let Some(word) = first {
+        values.push(word.parse::<f64>().map_err(|_| {
+            CliError::Usage(format!(
+                "with --file, give no robot name: `{word}` is not a joint value"
+            ))
+        })?);
+    }
+    values.extend(q);
+    if values.is_empty() {
+        return Err(CliError::Usage("give one joint value per joint".into()));
+    }
+    Ok((robot_arg::select(robot.as_deref(), file)?, values))
 }
 
 fn angle_unit(deg: bool) -> output::AngleUnit {
