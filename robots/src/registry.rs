@@ -260,6 +260,12 @@ pub trait Robot: Send + Sync {
     /// The same in LaTeX.
     fn symbolic_latex(&self) -> Option<&str>;
 
+    /// The symbolic Jacobian (base frame, column by column) as plain text and as LaTeX; `None`
+    /// without generated code.
+    fn symbolic_jacobian(&self) -> Option<(&str, &str)> {
+        None
+    }
+
     /// The generated Rust source, formatted.
     fn generated_source(&self) -> Option<&str>;
 
@@ -354,6 +360,8 @@ macro_rules! generated {
             texts: Texts {
                 symbolic_text: crate::$ty::SYMBOLIC_TEXT,
                 symbolic_latex: crate::$ty::SYMBOLIC_LATEX,
+                symbolic_jacobian_text: crate::$ty::SYMBOLIC_JACOBIAN_TEXT,
+                symbolic_jacobian_latex: crate::$ty::SYMBOLIC_JACOBIAN_LATEX,
                 generated_source: crate::$ty::GENERATED_SOURCE,
             },
         })

@@ -49,6 +49,8 @@ pub(super) fn nearest_arguments<const N: usize>(
 pub(super) struct Texts {
     pub(super) symbolic_text: &'static str,
     pub(super) symbolic_latex: &'static str,
+    pub(super) symbolic_jacobian_text: &'static str,
+    pub(super) symbolic_jacobian_latex: &'static str,
     pub(super) generated_source: &'static str,
 }
 
@@ -69,6 +71,13 @@ pub(super) struct Builtin<const N: usize, K> {
 }
 
 impl<const N: usize, K: InverseKinematics<N> + Jacobian<N> + Send + Sync> Robot for Builtin<N, K> {
+    fn symbolic_jacobian(&self) -> Option<(&str, &str)> {
+        Some((
+            self.texts.symbolic_jacobian_text,
+            self.texts.symbolic_jacobian_latex,
+        ))
+    }
+
     fn velocity(&self, q: &[f64], tool: bool) -> Result<Velocity, RobotError> {
         Ok(Velocity::of(&self.kinematics, &to_array::<N>(q)?, tool))
     }

@@ -31,10 +31,16 @@ pub fn run(robot: &dyn Robot, format: Format) -> Result<ExitCode, CliError> {
         (Format::Text, Some(symbolic)) => {
             out!("{}", text_table(robot.description()));
             outln!("\n{}", symbolic.trim_end());
+            if let Some((jacobian, _)) = robot.symbolic_jacobian() {
+                outln!("\n{}", jacobian.trim_end());
+            }
         }
         (Format::Markdown, Some(symbolic)) => {
             out!("{}", markdown_table(robot.description()));
             outln!("\n```text\n{}\n```", symbolic.trim_end());
+            if let Some((jacobian, _)) = robot.symbolic_jacobian() {
+                outln!("\n```text\n{}\n```", jacobian.trim_end());
+            }
         }
         (Format::Text, None) => {
             out!("{}", text_table(robot.description()));
@@ -50,7 +56,14 @@ pub fn run(robot: &dyn Robot, format: Format) -> Result<ExitCode, CliError> {
                 _ => robot.generated_source(),
             };
             match text {
-                Some(text) => outln!("{}", text.trim_end()),
+                Some(text) => {
+                    outln!("{}", text.trim_end());
+                    if let (Format::Latex, Some((_, jacobian))) =
+                        (format, robot.symbolic_jacobian())
+                    {
+                        outln!("{}", jacobian.trim_end());
+                    }
+                }
                 None => {
                     return Err(CliError::Usage(format!(
                         "`{}` is a description given at run time: the symbolic transforms and the \
