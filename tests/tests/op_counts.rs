@@ -57,3 +57,38 @@ fn counts_agree_with_the_generated_source() {
         assert_eq!(found, counts);
     }
 }
+
+/// The body of the `Jacobian` impl's `fn_name` in `source`.
+fn jacobian_function<'a>(source: &'a str, fn_name: &str) -> &'a str {
+    let start = source
+        .find(&format!("fn {fn_name}("))
+        .expect("the Jacobian impl is generated");
+    let end = source[start..].find("\n    }\n").expect("function ends") + start;
+    &source[start..end]
+}
+
+/// The KR210's Jacobian costs 5 `sin_cos` (q6 does not move the tool point or any axis), 74
+/// multiplications and 47 additions; with the pose (`forward_with_jacobian`) 6, 99 and 59, against
+/// the pose's own 6, 49 and 26: the Jacobian shares the pose's sines, cosines and subexpressions.
+#[test]
+fn kr210_jacobian_costs_exactly_what_it_costs_today() {
+    let counts = |sin_cos, multiplications, additions| OpCounts {
+        sin_cos,
+        multiplications,
+        additions,
+    };
+    let source = Kr210::GENERATED_SOURCE;
+    assert_eq!(Kr210::JACOBIAN_OP_COUNTS, counts(5, 74, 47));
+    assert_eq!(
+        count(jacobian_function(source, "jacobian")),
+        Kr210::JACOBIAN_OP_COUNTS
+    );
+    assert_eq!(
+        count(jacobian_function(source, "forward_with_jacobian")),
+        counts(6, 99, 59)
+    );
+    assert_eq!(
+        count(jacobian_function(Puma560::GENERATED_SOURCE, "jacobian")),
+        Puma560::JACOBIAN_OP_COUNTS
+    );
+}
