@@ -193,7 +193,9 @@ fn compare_jacobian(
     }
     for (n, (&value, &expected)) in generated.iter().zip(reference.iter()).enumerate() {
         let difference = (value - expected).abs();
-        if !(difference <= TOLERANCE * (1.0 + expected.abs())) {
+        // written so that a NaN fails the check too
+        let agrees = difference <= TOLERANCE * (1.0 + expected.abs());
+        if !agrees {
             return Err(format!(
                 "dh-macro self-check failed: entry (row {}, column {}) of {what} at q = {q:?} \
                  evaluates to {value:e}, but the numeric chain's Jacobian gives {expected:e}; no \

@@ -1003,7 +1003,7 @@ fn jacobian_matches_the_chain_in_both_frames() {
             .as_array()
             .expect("rows")
             .iter()
-            .map(|row| joints_of(row))
+            .map(joints_of)
             .collect()
     };
     let mut json_command = command.clone();
