@@ -76,9 +76,10 @@ pub fn emit(plan: &Plan, most: usize, ident: &syn::Ident, sin_cos_forward: bool)
                 mode: ::dh_runtime::__private::Mode,
                 solutions: &mut ::dh_runtime::Solutions<6, C>,
             ) -> ::core::result::Result<(), ::dh_runtime::IkError> {
-                // A `static`, so that the plan's fields are loads from constant memory, which the
-                // compiler folds once the interpreter is inlined.
-                static PLAN: ::dh_runtime::__private::Plan = #ident::IK_PLAN;
+                // A `const`, not a `static`: the interpreter is inlined into the caller's crate,
+                // and only a constant's value is visible there (a `static` of the robot's crate is
+                // an external symbol to it), so that the plan's fields fold.
+                const PLAN: ::dh_runtime::__private::Plan = #ident::IK_PLAN;
                 PLAN.solve_into(
                     pose,
                     seed,
@@ -214,7 +215,7 @@ fn position_only(ident: &syn::Ident, most: usize) -> TokenStream {
                 seed: &[f64; 3],
                 solutions: &mut ::dh_runtime::Solutions<6, #most>,
             ) -> ::core::result::Result<(), ::dh_runtime::IkError> {
-                static PLAN: ::dh_runtime::__private::Plan = #ident::IK_PLAN;
+                const PLAN: ::dh_runtime::__private::Plan = #ident::IK_PLAN;
                 PLAN.solve_position_into(
                     position,
                     wrist,
