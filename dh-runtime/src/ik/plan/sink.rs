@@ -35,7 +35,7 @@ pub enum Mode {
 /// Collects verified solutions into `out`.
 pub struct Sink<'a, const C: usize, F> {
     pub(super) reversed: bool,
-    /// The plan's limits: read from the plan itself (for generated code a `static`, whose loads
+    /// The plan's limits: read from the plan itself (for generated code a `const`, whose loads
     /// fold), never from a copy on the stack that an opaque call could be assumed to change.
     pub(super) limits: &'a [Option<crate::Limits>; 6],
     pub(super) prismatic: &'a [bool; 6],
