@@ -6,18 +6,24 @@
 //! literals, names, `q[i]`, `+ - *`, unary `-`, parentheses, the `.0` / `.1` of a `sin_cos`, std's
 //! `.sin()`, `.cos()` — and the assembly of a function's result: `(Matrix3::new(..),
 //! Vector3::new(..))` or an array of `Self::isometry(Matrix3::new(..), Vector3::new(..))`, all
-//! paths in full. It evaluates them with Rust's own operator grouping (syn parses it as rustc
-//! does), f64 arithmetic and the same trigonometry.
+//! paths in full. A body is parsed once and compiled to a flat list of operations on registers
+//! (names resolved, literals read), which then runs at every sample joint vector: Rust's own
+//! operator grouping (syn parses it as rustc does), f64 arithmetic and the same trigonometry.
+//! Anything outside the subset is refused when the body is compiled.
 
 use std::collections::HashMap;
 
 use proc_macro2::TokenStream;
 use quote::quote;
 
-/// The parsed statements and output entries of one generated function body.
+/// One generated function body, parsed and compiled to a flat list of operations: its statements,
+/// then the expression of every output entry.
 pub struct Compiled {
-    statements: Vec<syn::Stmt>,
-    entries: Vec<Vec<syn::Expr>>,
+    code: Vec<Op>,
+    /// How many registers running `code` fills.
+    registers: usize,
+    /// For each output, the registers of its entries.
+    entries: Vec<Vec<usize>>,
 }
 
 impl Compiled {
@@ -65,8 +71,22 @@ impl Compiled {
                 ))
             }
         };
+        Compiled::compile(&statements, &entries)
+    }
+
+    /// Compiles parsed `statements` and each output's entry expressions.
+    fn compile(statements: &[syn::Stmt], entries: &[Vec<syn::Expr>]) -> Result<Self, String> {
+        let mut compiler = Compiler::default();
+        for statement in statements {
+            compiler.statement(statement)?;
+        }
+        let entries = entries
+            .iter()
+            .map(|output| output.iter().map(|e| compiler.expression(e)).collect())
+            .collect::<Result<Vec<_>, _>>()?;
         Ok(Compiled {
-            statements,
+            code: compiler.code,
+            registers: compiler.registers,
             entries,
         })
     }
@@ -89,10 +109,7 @@ impl Compiled {
                     .collect::<Result<Vec<_>, _>>()
             })
             .collect::<Result<Vec<_>, _>>()?;
-        Ok(Compiled {
-            statements: block.stmts,
-            entries,
-        })
+        Compiled::compile(&block.stmts, &entries)
     }
 
     /// Runs the body at joint values `q`: the twelve entries of every output.
@@ -125,18 +142,41 @@ impl Compiled {
     }
 
     fn values(&self, q: &[f64], sin_cos: &[(f64, f64)]) -> Result<Vec<Vec<f64>>, String> {
-        let mut machine = Machine {
-            q,
-            sin_cos,
-            values: HashMap::new(),
-        };
-        for statement in &self.statements {
-            machine.statement(statement)?;
+        let mut r: Vec<f64> = Vec::with_capacity(self.registers);
+        for &op in &self.code {
+            match op {
+                Op::Const(x) => r.push(x),
+                Op::Joint(i) => r.push(
+                    *q.get(i)
+                        .ok_or_else(|| unsupported("an index outside `q`"))?,
+                ),
+                Op::Given(i) => {
+                    let (s, c) = *sin_cos
+                        .get(i)
+                        .ok_or_else(|| unsupported("an index outside `sin_cos`"))?;
+                    r.extend([s, c]);
+                }
+                Op::RuntimeSinCos(x) => {
+                    let (s, c) = dh_runtime::trig::sin_cos(r[x]);
+                    r.extend([s, c]);
+                }
+                Op::StdSinCos(x) => {
+                    let (s, c) = r[x].sin_cos();
+                    r.extend([s, c]);
+                }
+                Op::Sin(x) => r.push(r[x].sin()),
+                Op::Cos(x) => r.push(r[x].cos()),
+                Op::Add(a, b) => r.push(r[a] + r[b]),
+                Op::Sub(a, b) => r.push(r[a] - r[b]),
+                Op::Mul(a, b) => r.push(r[a] * r[b]),
+                Op::Neg(a) => r.push(-r[a]),
+            }
         }
-        self.entries
+        Ok(self
+            .entries
             .iter()
-            .map(|output| output.iter().map(|e| machine.eval(e)).collect())
-            .collect()
+            .map(|output| output.iter().map(|&register| r[register]).collect())
+            .collect())
     }
 }
 
@@ -237,14 +277,59 @@ fn is_path(function: &syn::Expr, segments: &[&str], rooted: bool) -> bool {
     path.path.leading_colon.is_some() == rooted && names == segments
 }
 
-struct Machine<'a> {
-    q: &'a [f64],
-    /// The joints' `(sin, cos)` pairs, for `sin_cos[i]`.
-    sin_cos: &'a [(f64, f64)],
-    values: HashMap<String, f64>,
+/// One operation of a compiled body. Each pushes its value (a pair op: sine, then cosine) onto the
+/// register file; operands are the registers earlier operations pushed.
+#[derive(Debug, Clone, Copy)]
+enum Op {
+    /// A literal.
+    Const(f64),
+    /// `q[i]`.
+    Joint(usize),
+    /// `sin_cos[i]`: the given pair of joint `i`.
+    Given(usize),
+    /// `::dh_runtime::__private::sin_cos(x)`: a pair.
+    RuntimeSinCos(usize),
+    /// std's `x.sin_cos()`: a pair.
+    StdSinCos(usize),
+    /// std's `x.sin()`.
+    Sin(usize),
+    /// std's `x.cos()`.
+    Cos(usize),
+    Add(usize, usize),
+    Sub(usize, usize),
+    Mul(usize, usize),
+    Neg(usize),
 }
 
-impl Machine<'_> {
+impl Op {
+    /// How many registers the operation pushes.
+    fn width(self) -> usize {
+        match self {
+            Op::Given(_) | Op::RuntimeSinCos(_) | Op::StdSinCos(_) => 2,
+            _ => 1,
+        }
+    }
+}
+
+/// Turns the parsed statements and entries into [`Op`]s, once: names resolve to registers here, so
+/// that running a body at a joint vector is a pass over a flat list.
+#[derive(Default)]
+struct Compiler {
+    code: Vec<Op>,
+    /// Registers pushed so far.
+    registers: usize,
+    /// The register of each `let`-bound name (a later `let` shadows an earlier one).
+    names: HashMap<String, usize>,
+}
+
+impl Compiler {
+    fn push(&mut self, op: Op) -> usize {
+        let register = self.registers;
+        self.registers += op.width();
+        self.code.push(op);
+        register
+    }
+
     fn statement(&mut self, statement: &syn::Stmt) -> Result<(), String> {
         let syn::Stmt::Local(local) = statement else {
             return Err(unsupported("a statement that is not `let`"));
@@ -255,18 +340,18 @@ impl Machine<'_> {
             .ok_or_else(|| unsupported("a `let` without a value"))?;
         match &local.pat {
             syn::Pat::Ident(name) => {
-                let value = self.eval(&init.expr)?;
-                self.values.insert(name.ident.to_string(), value);
+                let value = self.expression(&init.expr)?;
+                self.names.insert(name.ident.to_string(), value);
             }
             syn::Pat::Tuple(pair) if pair.elems.len() == 2 => {
-                let (s, c) = self.sin_cos(&init.expr)?.ok_or_else(|| {
+                let sine = self.sin_cos(&init.expr)?.ok_or_else(|| {
                     unsupported("a tuple `let` that is not `trig::sin_cos(x)` or `.sin_cos()`")
                 })?;
-                for (pattern, value) in pair.elems.iter().zip([s, c]) {
+                for (pattern, register) in pair.elems.iter().zip([sine, sine + 1]) {
                     let syn::Pat::Ident(name) = pattern else {
                         return Err(unsupported("a tuple pattern that is not two names"));
                     };
-                    self.values.insert(name.ident.to_string(), value);
+                    self.names.insert(name.ident.to_string(), register);
                 }
             }
             _ => return Err(unsupported("an unexpected `let` pattern")),
@@ -274,103 +359,109 @@ impl Machine<'_> {
         Ok(())
     }
 
-    /// `(sin x, cos x)` when `expression` is `::dh_runtime::__private::sin_cos(x)` (evaluated by that
-    /// very function) or std's `x.sin_cos()`; `None` for anything else.
-    fn sin_cos(&self, expression: &syn::Expr) -> Result<Option<(f64, f64)>, String> {
+    /// The register of the sine of a `(sin, cos)` pair (the cosine's is the next) when
+    /// `expression` is `::dh_runtime::__private::sin_cos(x)` (evaluated by that very function),
+    /// std's `x.sin_cos()` or the input `sin_cos[i]`; `None` for anything else.
+    fn sin_cos(&mut self, expression: &syn::Expr) -> Result<Option<usize>, String> {
         match expression {
             syn::Expr::Index(index) if matches!(&*index.expr, syn::Expr::Path(p) if p.path.is_ident("sin_cos")) =>
             {
-                let syn::Expr::Lit(syn::ExprLit {
-                    lit: syn::Lit::Int(i),
-                    ..
-                }) = &*index.index
-                else {
-                    return Err(unsupported("a `sin_cos` index that is not a literal"));
-                };
-                let i: usize = i.base10_parse().map_err(|e| e.to_string())?;
-                self.sin_cos
-                    .get(i)
-                    .copied()
-                    .map(Some)
-                    .ok_or_else(|| unsupported("an index outside `sin_cos`"))
+                let i = literal_index(&index.index, "a `sin_cos` index that is not a literal")?;
+                Ok(Some(self.push(Op::Given(i))))
             }
             syn::Expr::Call(call) if call.args.len() == 1 && is_trig_sin_cos(&call.func) => {
-                Ok(Some(dh_runtime::trig::sin_cos(self.eval(&call.args[0])?)))
+                let x = self.expression(&call.args[0])?;
+                Ok(Some(self.push(Op::RuntimeSinCos(x))))
             }
             syn::Expr::MethodCall(call) if call.method == "sin_cos" && call.args.is_empty() => {
-                Ok(Some(self.eval(&call.receiver)?.sin_cos()))
+                let x = self.expression(&call.receiver)?;
+                Ok(Some(self.push(Op::StdSinCos(x))))
             }
             _ => Ok(None),
         }
     }
 
-    fn eval(&self, expression: &syn::Expr) -> Result<f64, String> {
+    /// Compiles `expression`; returns the register that holds its value.
+    fn expression(&mut self, expression: &syn::Expr) -> Result<usize, String> {
         match expression {
             syn::Expr::Field(field) => {
-                let pair = self
+                let sine = self
                     .sin_cos(&field.base)?
                     .ok_or_else(|| unsupported("a field of something other than a `sin_cos`"))?;
                 match &field.member {
-                    syn::Member::Unnamed(i) if i.index == 0 => Ok(pair.0),
-                    syn::Member::Unnamed(i) if i.index == 1 => Ok(pair.1),
+                    syn::Member::Unnamed(i) if i.index == 0 => Ok(sine),
+                    syn::Member::Unnamed(i) if i.index == 1 => Ok(sine + 1),
                     _ => Err(unsupported("a `sin_cos` field other than `.0` or `.1`")),
                 }
             }
-            syn::Expr::Lit(literal) => match &literal.lit {
-                syn::Lit::Float(f) => f.base10_parse::<f64>().map_err(|e| e.to_string()),
-                syn::Lit::Int(i) => i.base10_parse::<f64>().map_err(|e| e.to_string()),
-                _ => Err(unsupported("a literal that is not a number")),
-            },
+            syn::Expr::Lit(literal) => {
+                let value = match &literal.lit {
+                    syn::Lit::Float(f) => f.base10_parse::<f64>().map_err(|e| e.to_string())?,
+                    syn::Lit::Int(i) => i.base10_parse::<f64>().map_err(|e| e.to_string())?,
+                    _ => return Err(unsupported("a literal that is not a number")),
+                };
+                Ok(self.push(Op::Const(value)))
+            }
             syn::Expr::Path(path) => {
                 let name = path
                     .path
                     .get_ident()
                     .ok_or_else(|| unsupported("a path"))?
                     .to_string();
-                self.values
+                self.names
                     .get(&name)
                     .copied()
                     .ok_or_else(|| unsupported(&format!("`{name}` used before its `let`")))
             }
             syn::Expr::Index(index) => {
                 let is_q = matches!(&*index.expr, syn::Expr::Path(p) if p.path.is_ident("q"));
-                let syn::Expr::Lit(syn::ExprLit {
-                    lit: syn::Lit::Int(i),
-                    ..
-                }) = &*index.index
-                else {
-                    return Err(unsupported("an index that is not a literal"));
-                };
-                let i: usize = i.base10_parse().map_err(|e| e.to_string())?;
-                match self.q.get(i) {
-                    Some(&value) if is_q => Ok(value),
-                    _ => Err(unsupported("an index outside `q`")),
+                let i = literal_index(&index.index, "an index that is not a literal")?;
+                if !is_q {
+                    return Err(unsupported("an index outside `q`"));
                 }
+                Ok(self.push(Op::Joint(i)))
             }
             syn::Expr::Binary(binary) => {
-                let (a, b) = (self.eval(&binary.left)?, self.eval(&binary.right)?);
-                match binary.op {
-                    syn::BinOp::Add(_) => Ok(a + b),
-                    syn::BinOp::Sub(_) => Ok(a - b),
-                    syn::BinOp::Mul(_) => Ok(a * b),
-                    _ => Err(unsupported("an operator other than + - *")),
-                }
+                let (a, b) = (
+                    self.expression(&binary.left)?,
+                    self.expression(&binary.right)?,
+                );
+                let op = match binary.op {
+                    syn::BinOp::Add(_) => Op::Add(a, b),
+                    syn::BinOp::Sub(_) => Op::Sub(a, b),
+                    syn::BinOp::Mul(_) => Op::Mul(a, b),
+                    _ => return Err(unsupported("an operator other than + - *")),
+                };
+                Ok(self.push(op))
             }
             syn::Expr::Unary(unary) if matches!(unary.op, syn::UnOp::Neg(_)) => {
-                Ok(-self.eval(&unary.expr)?)
+                let a = self.expression(&unary.expr)?;
+                Ok(self.push(Op::Neg(a)))
             }
-            syn::Expr::Paren(inner) => self.eval(&inner.expr),
+            syn::Expr::Paren(inner) => self.expression(&inner.expr),
             syn::Expr::MethodCall(call) if call.args.is_empty() => {
-                let x = self.eval(&call.receiver)?;
+                let x = self.expression(&call.receiver)?;
                 match call.method.to_string().as_str() {
-                    "sin" => Ok(x.sin()),
-                    "cos" => Ok(x.cos()),
+                    "sin" => Ok(self.push(Op::Sin(x))),
+                    "cos" => Ok(self.push(Op::Cos(x))),
                     _ => Err(unsupported("a method other than sin/cos")),
                 }
             }
             _ => Err(unsupported("an unexpected expression")),
         }
     }
+}
+
+/// The value of an integer literal index.
+fn literal_index(index: &syn::Expr, otherwise: &str) -> Result<usize, String> {
+    let syn::Expr::Lit(syn::ExprLit {
+        lit: syn::Lit::Int(i),
+        ..
+    }) = index
+    else {
+        return Err(unsupported(otherwise));
+    };
+    i.base10_parse().map_err(|e| e.to_string())
 }
 
 /// Whether `function` is the path `::dh_runtime::__private::sin_cos`.
@@ -432,9 +523,8 @@ mod tests {
         let other_path = quote! { let (s, c) = ::other::sin_cos(q[0]); };
         assert!(
             Compiled::new(&other_path, &[std::array::from_fn(|_| quote! { 0.0 })])
+                .err()
                 .unwrap()
-                .run(&q)
-                .unwrap_err()
                 .contains("tuple")
         );
     }
@@ -442,7 +532,11 @@ mod tests {
     #[test]
     fn anything_else_is_refused() {
         let entries: [TokenStream; 12] = std::array::from_fn(|_| quote! { x / 2.0 });
-        let compiled = Compiled::new(&quote! { let x = 1.0; }, &[entries]).unwrap();
-        assert!(compiled.run(&[]).unwrap_err().contains("operator"));
+        let refused = Compiled::new(&quote! { let x = 1.0; }, &[entries]).err();
+        assert!(refused.unwrap().contains("operator"));
+        // a joint the caller does not supply is refused when the body runs
+        let entries: [TokenStream; 12] = std::array::from_fn(|_| quote! { q[2] });
+        let compiled = Compiled::new(&TokenStream::new(), &[entries]).unwrap();
+        assert!(compiled.run(&[0.0; 2]).unwrap_err().contains("outside `q`"));
     }
 }
