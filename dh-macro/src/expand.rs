@@ -34,7 +34,6 @@ fn try_derive(input: &syn::DeriveInput) -> Result<TokenStream, syn::Error> {
     let model = Model::new(description);
     let plan = Plan::new(&model);
     let functions = codegen::Functions::new(&codegen::Bodies::new(&plan));
-    self_check::run(description, &model, &functions).map_err(on_file)?;
     let forward = codegen::forward(
         description,
         &model,
@@ -43,6 +42,10 @@ fn try_derive(input: &syn::DeriveInput) -> Result<TokenStream, syn::Error> {
         ident,
         &attr.file.value(),
     );
+    // One parse of the generated code serves the self-check (which runs the function bodies
+    // found in it) and the readable source.
+    let mut items = codegen::parse(&forward.code).map_err(on_file)?;
+    self_check::run(description, &model, &items).map_err(on_file)?;
     let sin_cos_forward = functions.forward_parts_sin_cos.is_some();
     let inverse =
         ik::emit(description, ident, sin_cos_forward).map_err(|refusal| match refusal {
@@ -52,12 +55,15 @@ fn try_derive(input: &syn::DeriveInput) -> Result<TokenStream, syn::Error> {
             ik::Refusal::SelfCheck(message) => on_file(message),
         })?;
 
+    items
+        .items
+        .extend(codegen::parse(&inverse).map_err(on_file)?.items);
+    let source = codegen::readable_source(items);
     let code = forward.code;
     let executable = quote! {
         #code
         #inverse
     };
-    let source = codegen::readable_source(&executable).map_err(on_file)?;
     if let Some(dir) = std::env::var_os(DUMP_DIR) {
         dump(Path::new(&dir), ident, &source).map_err(on_file)?;
     }

@@ -13,7 +13,6 @@ use dh_runtime::nalgebra::{DMatrix, Isometry3, Matrix4, Vector3};
 use dh_runtime::rng::SplitMix64;
 use dh_runtime::{chain, Chain, Description};
 
-use crate::codegen::Functions;
 use crate::symbolic::model::{Model, Reference};
 
 use interpret::Compiled;
@@ -31,6 +30,46 @@ struct Programs {
     forward_with_jacobian: Compiled,
 }
 
+/// The bodies of the functions of the items' `impl` blocks, by name.
+struct Bodies<'a> {
+    functions: Vec<(String, &'a syn::Block)>,
+}
+
+impl<'a> Bodies<'a> {
+    fn find(items: &'a syn::File) -> Self {
+        let mut functions = Vec::new();
+        for item in &items.items {
+            if let syn::Item::Impl(block) = item {
+                for inner in &block.items {
+                    if let syn::ImplItem::Fn(function) = inner {
+                        functions.push((function.sig.ident.to_string(), &function.block));
+                    }
+                }
+            }
+        }
+        Bodies { functions }
+    }
+
+    /// The body of the one function named `name`, if there is one.
+    fn optional(&self, name: &str) -> Result<Option<&'a syn::Block>, String> {
+        let mut found = self.functions.iter().filter(|(n, _)| n == name);
+        match (found.next(), found.next()) {
+            (Some(&(_, body)), None) => Ok(Some(body)),
+            (None, _) => Ok(None),
+            (Some(_), Some(_)) => Err(format!(
+                "dh-macro generated two functions `{name}`; this is a bug in dh-macro"
+            )),
+        }
+    }
+
+    /// The body of the one function named `name`.
+    fn get(&self, name: &str) -> Result<&'a syn::Block, String> {
+        self.optional(name)?.ok_or_else(|| {
+            format!("dh-macro generated no function `{name}`; this is a bug in dh-macro")
+        })
+    }
+}
+
 /// Joint vectors checked: the zero vector, then random vectors within the limits.
 const SAMPLES: usize = 8;
 
@@ -38,22 +77,24 @@ const SAMPLES: usize = 8;
 /// far below any real mistake.
 const TOLERANCE: f64 = 1e-9;
 
-/// Checks the emitted function bodies `functions` (`forward_parts`, `forward_parts_sin_cos`,
-/// `frames`, `link_transforms`, each as emitted, result assembly included) and the shown matrices
-/// of `model` against the numeric chain of `description`.
-pub fn run(description: &Description, model: &Model, functions: &Functions) -> Result<(), String> {
+/// Checks the emitted function bodies (`forward_parts`, `forward_parts_sin_cos`, `frames`,
+/// `link_transforms`, the three Jacobian functions, each as emitted, result assembly included),
+/// found in `items`, the generated forward-kinematics items as parsed (the same parse that feeds
+/// `GENERATED_SOURCE`), and the shown matrices of `model` against the numeric chain of
+/// `description`.
+pub fn run(description: &Description, model: &Model, items: &syn::File) -> Result<(), String> {
+    let bodies = Bodies::find(items);
     let programs = Programs {
-        forward: Compiled::function(&functions.forward_parts)?,
-        forward_sin_cos: functions
-            .forward_parts_sin_cos
-            .as_ref()
+        forward: Compiled::function(bodies.get("forward_parts")?)?,
+        forward_sin_cos: bodies
+            .optional("forward_parts_sin_cos")?
             .map(Compiled::function)
             .transpose()?,
-        frames: Compiled::function(&functions.frames)?,
-        links: Compiled::function(&functions.link_transforms)?,
-        jacobian: Compiled::function(&functions.velocity.jacobian)?,
-        jacobian_tool: Compiled::function(&functions.velocity.jacobian_tool)?,
-        forward_with_jacobian: Compiled::function(&functions.velocity.forward_with_jacobian)?,
+        frames: Compiled::function(bodies.get("frames")?)?,
+        links: Compiled::function(bodies.get("link_transforms")?)?,
+        jacobian: Compiled::function(bodies.get("jacobian")?)?,
+        jacobian_tool: Compiled::function(bodies.get("jacobian_tool")?)?,
+        forward_with_jacobian: Compiled::function(bodies.get("forward_with_jacobian")?)?,
     };
     let chain = Chain::new(description);
     let mut rng = SplitMix64::new(0x5e1f_c8ec);
@@ -257,12 +298,24 @@ fn compare(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::codegen::Bodies;
+    use crate::codegen::{self, Functions};
     use crate::symbolic::plan::Plan;
     use crate::test_robots;
 
     fn functions(plan: &Plan) -> Functions {
-        Functions::new(&Bodies::new(plan))
+        Functions::new(&codegen::Bodies::new(plan))
+    }
+
+    /// The self-check of the items emitted from `functions`, parsed as the derive parses them.
+    fn check(
+        description: &Description,
+        model: &Model,
+        plan: &Plan,
+        functions: &Functions,
+    ) -> Result<(), String> {
+        let ident: syn::Ident = syn::parse_quote!(Robot);
+        let forward = codegen::forward(description, model, plan, functions, &ident, "robot.yaml");
+        run(description, model, &codegen::parse(&forward.code)?)
     }
 
     #[test]
@@ -276,8 +329,17 @@ mod tests {
         ] {
             let model = Model::new(&description);
             let plan = Plan::new(&model);
-            run(&description, &model, &functions(&plan)).unwrap();
+            check(&description, &model, &plan, &functions(&plan)).unwrap();
         }
+    }
+
+    #[test]
+    fn a_missing_function_is_reported() {
+        let description = test_robots::kr210();
+        let model = Model::new(&description);
+        let items: syn::File = syn::parse_quote! { impl Robot { fn frames() {} } };
+        let message = run(&description, &model, &items).unwrap_err();
+        assert!(message.contains("no function `forward_parts`"), "{message}");
     }
 
     #[test]
@@ -288,7 +350,7 @@ mod tests {
         // corrupt one entry of the tool pose: replace r12 by r11
         let output = &mut plan.forward.outputs[0];
         output.rotation[0][1] = output.rotation[0][0];
-        let message = run(&description, &model, &functions(&plan)).unwrap_err();
+        let message = check(&description, &model, &plan, &functions(&plan)).unwrap_err();
         assert!(
             message.contains("entry (row 1, column 2) of the tool pose"),
             "{message}"
@@ -304,7 +366,7 @@ mod tests {
         let mut plan = Plan::new(&model);
         // column 2's angular z entry takes column 1's
         plan.velocity.base[1][5] = plan.velocity.base[0][5];
-        let message = run(&description, &model, &functions(&plan)).unwrap_err();
+        let message = check(&description, &model, &plan, &functions(&plan)).unwrap_err();
         assert!(
             message.contains("entry (row 6, column 2) of the Jacobian (`jacobian`)"),
             "{message}"
@@ -326,7 +388,7 @@ mod tests {
         for (what, corrupt) in cases {
             let mut corrupted = functions(&plan);
             corrupt(&mut corrupted);
-            let message = run(&description, &model, &corrupted).unwrap_err();
+            let message = check(&description, &model, &plan, &corrupted).unwrap_err();
             assert!(message.contains(what), "{what}: {message}");
         }
     }
@@ -391,7 +453,7 @@ mod tests {
         for (what, corrupt) in cases {
             let mut corrupted = functions(&plan);
             corrupt(&mut corrupted);
-            let message = run(&description, &model, &corrupted).unwrap_err();
+            let message = check(&description, &model, &plan, &corrupted).unwrap_err();
             assert!(message.contains(what), "{what}: {message}");
         }
     }

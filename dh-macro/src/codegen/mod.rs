@@ -353,11 +353,15 @@ fn pose_body(body: &Body, finish: impl Fn(&[[TokenStream; 12]]) -> TokenStream) 
     }
 }
 
-/// The generated items as readable Rust, doc comments left out (`GENERATED_SOURCE`).
-pub fn readable_source(items: &TokenStream) -> Result<String, String> {
-    let mut file: syn::File = syn::parse2(items.clone()).map_err(|e| {
+/// The generated `items`, parsed: once, for the self-check and for [`readable_source`].
+pub fn parse(items: &TokenStream) -> Result<syn::File, String> {
+    syn::parse2(items.clone()).map_err(|e| {
         format!("dh-macro generated code that does not parse ({e}); please report this")
-    })?;
+    })
+}
+
+/// The generated items, as parsed, as readable Rust, doc comments left out (`GENERATED_SOURCE`).
+pub fn readable_source(mut file: syn::File) -> String {
     let is_doc = |a: &syn::Attribute| a.path().is_ident("doc");
     for item in &mut file.items {
         if let syn::Item::Impl(block) = item {
@@ -371,7 +375,7 @@ pub fn readable_source(items: &TokenStream) -> Result<String, String> {
             }
         }
     }
-    Ok(prettyplease::unparse(&file))
+    prettyplease::unparse(&file)
 }
 
 /// `impl Ident { pub const GENERATED_SOURCE: &str = "..."; }`.
@@ -399,7 +403,7 @@ mod tests {
         let functions = Functions::new(&Bodies::new(&plan));
         let ident: syn::Ident = syn::parse_quote!(Robot);
         let forward = forward(description, &model, &plan, &functions, &ident, "robot.yaml");
-        let source = readable_source(&forward.code).unwrap();
+        let source = readable_source(parse(&forward.code).unwrap());
         (forward, source)
     }
 

@@ -13,9 +13,6 @@
 
 use std::collections::HashMap;
 
-use proc_macro2::TokenStream;
-use quote::quote;
-
 /// One generated function body, parsed and compiled to a flat list of operations: its statements,
 /// then the expression of every output entry.
 pub struct Compiled {
@@ -27,15 +24,13 @@ pub struct Compiled {
 }
 
 impl Compiled {
-    /// Parses a whole emitted function body: its statements, then the result expression that
-    /// assembles the outputs (see the module docs).
-    pub fn function(body: &TokenStream) -> Result<Self, String> {
-        let block: syn::Block = syn::parse2(quote! { { #body } }).map_err(unparsable)?;
-        let mut statements = block.stmts;
-        let Some(syn::Stmt::Expr(result, None)) = statements.pop() else {
+    /// Compiles a whole emitted function body, as parsed: its statements, then the result
+    /// expression that assembles the outputs (see the module docs).
+    pub fn function(body: &syn::Block) -> Result<Self, String> {
+        let Some((syn::Stmt::Expr(result, None), statements)) = body.stmts.split_last() else {
             return Err(unsupported("a function body without a result expression"));
         };
-        let entries = match &result {
+        let entries = match result {
             // `forward_with_jacobian`: `(Self::isometry(..), SMatrix::from_array_storage(..))`
             syn::Expr::Tuple(tuple)
                 if matches!(tuple.elems.first(), Some(syn::Expr::Call(call))
@@ -52,7 +47,7 @@ impl Compiled {
                 vec![pose_entries(pose.args.iter())?, jacobian]
             }
             syn::Expr::Tuple(tuple) => vec![pose_entries(tuple.elems.iter())?],
-            syn::Expr::Call(_) => vec![jacobian_entries(Some(&result))?],
+            syn::Expr::Call(_) => vec![jacobian_entries(Some(result))?],
             syn::Expr::Array(array) => array
                 .elems
                 .iter()
@@ -71,7 +66,7 @@ impl Compiled {
                 ))
             }
         };
-        Compiled::compile(&statements, &entries)
+        Compiled::compile(statements, &entries)
     }
 
     /// Compiles parsed `statements` and each output's entry expressions.
@@ -98,8 +93,12 @@ impl Compiled {
 
     /// Parses `statements` and each output's entry expressions (tests of the parts of a body).
     #[cfg(test)]
-    pub fn new(statements: &TokenStream, entries: &[[TokenStream; 12]]) -> Result<Self, String> {
-        let block: syn::Block = syn::parse2(quote! { { #statements } }).map_err(unparsable)?;
+    pub fn new(
+        statements: &proc_macro2::TokenStream,
+        entries: &[[proc_macro2::TokenStream; 12]],
+    ) -> Result<Self, String> {
+        let block: syn::Block =
+            syn::parse2(quote::quote! { { #statements } }).map_err(unparsable)?;
         let entries = entries
             .iter()
             .map(|output| {
@@ -180,6 +179,7 @@ impl Compiled {
     }
 }
 
+#[cfg(test)]
 fn unparsable(e: syn::Error) -> String {
     format!("dh-macro generated code that does not parse ({e}); this is a bug in dh-macro")
 }
@@ -472,6 +472,8 @@ fn is_trig_sin_cos(function: &syn::Expr) -> bool {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use proc_macro2::TokenStream;
+    use quote::quote;
 
     #[test]
     fn evaluates_with_rust_grouping() {
