@@ -120,15 +120,17 @@ fn check_at(chain: &Chain, model: &Model, programs: &Programs, q: &[f64]) -> Res
     let links: Vec<Isometry3<f64>> = (0..q.len())
         .map(|i| chain.link_transform(i, q[i]).expect("index below dof"))
         .collect();
-    let end = chain.end_pose(q).map_err(|e| e.to_string())?;
     let frames = chain.frames(q).map_err(|e| e.to_string())?;
-    let product = |k: usize| {
-        links[..k]
-            .iter()
-            .fold(Isometry3::identity(), |acc, l| acc * l)
-    };
+    // the last frame is the end pose, computed as `Chain::end_pose` computes it
+    let end = *frames.last().expect("frames end with the tool");
+    // products[k]: the product of DH rows 0..k, left to right from the identity
+    let mut products = vec![Isometry3::identity()];
+    for link in &links {
+        products.push(products.last().expect("starts with the identity") * link);
+    }
+    let jacobian = chain.jacobian(q).map_err(|e| e.to_string())?;
 
-    compare_program("the tool pose (`forward`)", &programs.forward, &[end], q)?;
+    let pose = compare_program("the tool pose (`forward`)", &programs.forward, &[end], q)?;
     if let Some(program) = &programs.forward_sin_cos {
         let sin_cos: Vec<(f64, f64)> = q.iter().map(|&x| dh_runtime::trig::sin_cos(x)).collect();
         let outputs = program.run_sin_cos(&sin_cos)?;
@@ -146,20 +148,19 @@ fn check_at(chain: &Chain, model: &Model, programs: &Programs, q: &[f64]) -> Res
         &links,
         q,
     )?;
-    check_jacobians(chain, programs, &end, q)?;
-    if let Some(jacobian) = &model.jacobian {
-        let reference = chain.jacobian(q).map_err(|e| e.to_string())?;
+    check_jacobians(programs, &pose[0], &jacobian, &end, q)?;
+    if let Some(symbolic) = &model.jacobian {
         compare_jacobian(
             "the symbolic Jacobian (`SYMBOLIC_JACOBIAN_TEXT`)",
-            &jacobian.eval(q),
-            &reference,
+            &symbolic.eval(q),
+            &jacobian,
             q,
         )?;
     }
     for shown in &model.shown {
         let reference = match &shown.reference {
             Reference::Link(i) => links[*i],
-            Reference::Frame(k) => product(*k),
+            Reference::Frame(k) => products[*k],
             Reference::Full => end,
             Reference::Fixed(list) => chain::compose(list),
         };
@@ -173,16 +174,17 @@ fn check_at(chain: &Chain, model: &Model, programs: &Programs, q: &[f64]) -> Res
     Ok(())
 }
 
-/// The emitted Jacobians against the chain's (the tool-frame one rotated by the chain's tool
-/// rotation), and `forward_with_jacobian` against `forward_parts` and `jacobian`: the same entries,
-/// bit for bit, since they are the same nodes of one graph.
+/// The emitted Jacobians against the chain's, `base` (the tool-frame one rotated by the chain's
+/// tool rotation, from `end`), and `forward_with_jacobian` against `pose` (what `forward_parts`
+/// returned at `q`) and `jacobian`: the same entries, bit for bit, since they are the same nodes
+/// of one graph.
 fn check_jacobians(
-    chain: &Chain,
     programs: &Programs,
+    pose: &[[f64; 4]; 3],
+    base: &DMatrix<f64>,
     end: &Isometry3<f64>,
     q: &[f64],
 ) -> Result<(), String> {
-    let base = chain.jacobian(q).map_err(|e| e.to_string())?;
     let inverse = end.rotation.inverse();
     let mut tool = base.clone();
     for mut column in tool.column_iter_mut() {
@@ -194,7 +196,7 @@ fn check_jacobians(
         }
     }
     let jacobian = programs.jacobian.run_values(q)?;
-    compare_jacobian("the Jacobian (`jacobian`)", &jacobian[0], &base, q)?;
+    compare_jacobian("the Jacobian (`jacobian`)", &jacobian[0], base, q)?;
     let jacobian_tool = programs.jacobian_tool.run_values(q)?;
     compare_jacobian(
         "the tool-frame Jacobian (`jacobian_tool`)",
@@ -203,11 +205,11 @@ fn check_jacobians(
         q,
     )?;
     let both = programs.forward_with_jacobian.run_values(q)?;
-    let pose = programs.forward.run_values(q)?;
+    let pose: Vec<f64> = pose.iter().flatten().copied().collect();
     let bitwise = |a: &[f64], b: &[f64]| {
         a.len() == b.len() && a.iter().zip(b).all(|(x, y)| x.to_bits() == y.to_bits())
     };
-    if both.len() != 2 || !bitwise(&both[0], &pose[0]) || !bitwise(&both[1], &jacobian[0]) {
+    if both.len() != 2 || !bitwise(&both[0], &pose) || !bitwise(&both[1], &jacobian[0]) {
         return Err(format!(
             "dh-macro self-check failed: `forward_with_jacobian` at q = {q:?} differs from \
              `forward_parts` and `jacobian`; no code was generated. This is a bug in dh-macro: \
@@ -250,12 +252,13 @@ fn compare_jacobian(
     Ok(())
 }
 
+/// Runs `program` at `q` and compares its outputs with `references`; returns the outputs.
 fn compare_program(
     what: &str,
     program: &Compiled,
     references: &[Isometry3<f64>],
     q: &[f64],
-) -> Result<(), String> {
+) -> Result<Vec<[[f64; 4]; 3]>, String> {
     let outputs = program.run(q)?;
     for (n, (generated, reference)) in outputs.iter().zip(references).enumerate() {
         let name = if references.len() > 1 {
@@ -265,7 +268,7 @@ fn compare_program(
         };
         compare(&name, generated, &reference.to_homogeneous(), q)?;
     }
-    Ok(())
+    Ok(outputs)
 }
 
 fn compare(
