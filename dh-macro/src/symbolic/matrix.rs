@@ -106,14 +106,28 @@ impl Transform {
 
     /// `self · other`.
     pub fn mul(&self, other: &Transform) -> Transform {
-        let dot = |row: &[Poly; 3], column: &dyn Fn(usize) -> Poly| {
-            (0..3).fold(Poly::zero(), |acc, k| acc.add(&row[k].mul(&column(k))))
-        };
+        fn dot(row: &[Poly; 3], column: [&Poly; 3]) -> Poly {
+            let mut sum = Poly::zero();
+            for (entry, factor) in row.iter().zip(column) {
+                sum.add_assign(entry.mul(factor));
+            }
+            sum
+        }
         let rotation = std::array::from_fn(|i| {
-            std::array::from_fn(|j| dot(&self.rotation[i], &|k| other.rotation[k][j].clone()))
+            std::array::from_fn(|j| {
+                dot(
+                    &self.rotation[i],
+                    std::array::from_fn(|k| &other.rotation[k][j]),
+                )
+            })
         });
         let translation = std::array::from_fn(|i| {
-            dot(&self.rotation[i], &|k| other.translation[k].clone()).add(&self.translation[i])
+            let mut entry = dot(
+                &self.rotation[i],
+                std::array::from_fn(|k| &other.translation[k]),
+            );
+            entry.add_assign(self.translation[i].clone());
+            entry
         });
         Transform {
             rotation,

@@ -6,6 +6,7 @@
 //! `cos(q2)·cos(q3) − sin(q2)·sin(q3)` becomes `cos(q2 + q3)`.
 
 use std::cmp::Ordering;
+use std::collections::btree_map::Entry;
 use std::collections::BTreeMap;
 
 use super::angle::{exact_sin_cos, shift, Angle};
@@ -169,24 +170,46 @@ impl Poly {
         }
     }
 
+    /// Adds `coefficient · monomial`: a coefficient that cancels to below [`NEGLIGIBLE`] removes
+    /// the term, one within [`SAME`] of ±1 becomes exactly ±1.
     fn add_term(&mut self, monomial: Monomial, coefficient: f64) {
-        let entry = self.terms.entry(monomial.clone()).or_insert(0.0);
-        *entry += coefficient;
-        let value = *entry;
-        if value.abs() < NEGLIGIBLE {
-            self.terms.remove(&monomial);
-        } else if (value.abs() - 1.0).abs() <= SAME {
-            *self.terms.get_mut(&monomial).expect("just inserted") = value.signum();
+        let snapped = |value: f64| {
+            if (value.abs() - 1.0).abs() <= SAME {
+                value.signum()
+            } else {
+                value
+            }
+        };
+        match self.terms.entry(monomial) {
+            Entry::Vacant(vacant) => {
+                let value = 0.0 + coefficient;
+                if value.abs() >= NEGLIGIBLE {
+                    vacant.insert(snapped(value));
+                }
+            }
+            Entry::Occupied(mut occupied) => {
+                let value = *occupied.get() + coefficient;
+                if value.abs() < NEGLIGIBLE {
+                    occupied.remove();
+                } else {
+                    *occupied.get_mut() = snapped(value);
+                }
+            }
         }
     }
 
     /// `self + other`.
     pub fn add(&self, other: &Poly) -> Poly {
         let mut sum = self.clone();
-        for (m, c) in other.terms() {
-            sum.add_term(m.clone(), c);
-        }
+        sum.add_assign(other.clone());
         sum
+    }
+
+    /// `self += other`, term by term in `other`'s order (as [`Poly::add`]).
+    pub fn add_assign(&mut self, other: Poly) {
+        for (m, c) in other.terms {
+            self.add_term(m, c);
+        }
     }
 
     /// `factor · self`.
@@ -258,6 +281,13 @@ impl Poly {
         i: usize,
         j: usize,
     ) -> Option<(Vec<Monomial>, Poly)> {
+        // Only a `cos A cos B` or a `sin A cos B` pair of distinct angles can start a pattern: look
+        // at the two factors before building anything.
+        let (first_is_sin, a, b) = match (&monomial[i], &monomial[j]) {
+            (Atom::Cos(a), Atom::Cos(b)) if i < j && a != b => (false, a, b),
+            (Atom::Sin(a), Atom::Cos(b)) if a != b => (true, a, b),
+            _ => return None,
+        };
         let rest: Monomial = monomial
             .iter()
             .enumerate()
@@ -271,41 +301,37 @@ impl Poly {
             m.sort();
             m
         };
-        let rest_poly = {
+        let rest_poly = || {
             let mut p = Poly::default();
             p.add_term(rest.clone(), 1.0);
             p
         };
-        match (&monomial[i], &monomial[j]) {
-            // cos A cos B with partner sin A sin B
-            (Atom::Cos(a), Atom::Cos(b)) if i < j && a != b => {
-                let partner = with(Atom::Sin(a.clone()), Atom::Sin(b.clone()));
-                let k2 = *self.terms.get(&partner)?;
-                let (angle, coefficient) = if same(k, -k2) {
-                    (a.combine(b, 1), (k - k2) / 2.0)
-                } else if same(k, k2) {
-                    (a.combine(b, -1), (k + k2) / 2.0)
-                } else {
-                    return None;
-                };
-                let replacement = rest_poly.mul(&Poly::cos(&angle)).scaled(coefficient);
-                Some((vec![monomial.clone(), partner], replacement))
-            }
+        if first_is_sin {
             // sin A cos B with partner cos A sin B
-            (Atom::Sin(a), Atom::Cos(b)) if a != b => {
-                let partner = with(Atom::Cos(a.clone()), Atom::Sin(b.clone()));
-                let k2 = *self.terms.get(&partner)?;
-                let (angle, coefficient) = if same(k, k2) {
-                    (a.combine(b, 1), (k + k2) / 2.0)
-                } else if same(k, -k2) {
-                    (a.combine(b, -1), (k - k2) / 2.0)
-                } else {
-                    return None;
-                };
-                let replacement = rest_poly.mul(&Poly::sin(&angle)).scaled(coefficient);
-                Some((vec![monomial.clone(), partner], replacement))
-            }
-            _ => None,
+            let partner = with(Atom::Cos(a.clone()), Atom::Sin(b.clone()));
+            let k2 = *self.terms.get(&partner)?;
+            let (angle, coefficient) = if same(k, k2) {
+                (a.combine(b, 1), (k + k2) / 2.0)
+            } else if same(k, -k2) {
+                (a.combine(b, -1), (k - k2) / 2.0)
+            } else {
+                return None;
+            };
+            let replacement = rest_poly().mul(&Poly::sin(&angle)).scaled(coefficient);
+            Some((vec![monomial.clone(), partner], replacement))
+        } else {
+            // cos A cos B with partner sin A sin B
+            let partner = with(Atom::Sin(a.clone()), Atom::Sin(b.clone()));
+            let k2 = *self.terms.get(&partner)?;
+            let (angle, coefficient) = if same(k, -k2) {
+                (a.combine(b, 1), (k - k2) / 2.0)
+            } else if same(k, k2) {
+                (a.combine(b, -1), (k + k2) / 2.0)
+            } else {
+                return None;
+            };
+            let replacement = rest_poly().mul(&Poly::cos(&angle)).scaled(coefficient);
+            Some((vec![monomial.clone(), partner], replacement))
         }
     }
 }
