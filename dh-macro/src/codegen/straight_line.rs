@@ -1,7 +1,7 @@
 //! Straight-line Rust from a [`Program`]: one `sin_cos` per angle, one `let` per shared subexpression,
 //! everything else inlined into the entry that uses it.
 
-use std::collections::{HashMap, HashSet};
+use std::collections::HashSet;
 
 use proc_macro2::{Ident, Literal, TokenStream};
 use quote::{format_ident, quote};
@@ -30,10 +30,10 @@ enum Precedence {
 
 struct Emitter<'a> {
     graph: &'a Graph,
-    /// Names of the sine and cosine of each used angle.
-    trig: HashMap<usize, (Ident, Ident)>,
-    /// Names of the `let`-bound nodes.
-    bound: HashMap<NodeId, Ident>,
+    /// Names of the sine and cosine of each used angle, by angle number.
+    trig: Vec<Option<(Ident, Ident)>>,
+    /// Names of the `let`-bound nodes, by node id.
+    bound: Vec<Option<Ident>>,
 }
 
 /// Where the sines and cosines of the angles come from.
@@ -88,26 +88,27 @@ pub fn roots_body(graph: &Graph, roots: &[NodeId]) -> (TokenStream, Vec<TokenStr
 
 fn emit(graph: &Graph, roots: &[NodeId], trig: Trig) -> (TokenStream, Vec<TokenStream>) {
     let reachable = graph.reachable(roots);
-    let mut uses: HashMap<NodeId, usize> = HashMap::new();
+    // uses[id]: how many operations and roots read node `id`
+    let mut uses = vec![0usize; graph.node_count()];
     for &id in &reachable {
         for child in graph.children(id) {
-            *uses.entry(child).or_default() += 1;
+            uses[child.0 as usize] += 1;
         }
     }
     for &root in roots {
-        *uses.entry(root).or_default() += 1;
+        uses[root.0 as usize] += 1;
     }
 
     let mut statements = TokenStream::new();
     let mut emitter = Emitter {
         graph,
-        trig: HashMap::new(),
-        bound: HashMap::new(),
+        trig: vec![None; graph.angles().len()],
+        bound: vec![None; graph.node_count()],
     };
     statements.extend(emitter.trig_statements(&reachable, trig));
     let mut next = 0usize;
     for &id in &reachable {
-        let shared = uses.get(&id).copied().unwrap_or(0) > 1;
+        let shared = uses[id.0 as usize] > 1;
         let operation = matches!(
             graph.node(id),
             Node::Add(..) | Node::Sub(..) | Node::Mul(..) | Node::Neg(..)
@@ -117,7 +118,7 @@ fn emit(graph: &Graph, roots: &[NodeId], trig: Trig) -> (TokenStream, Vec<TokenS
             let name = format_ident!("t{}", next);
             next += 1;
             statements.extend(quote! { let #name = #expression; });
-            emitter.bound.insert(id, name);
+            emitter.bound[id.0 as usize] = Some(name);
         }
     }
     let entries = roots.iter().map(|&id| emitter.expression(id).0).collect();
@@ -162,13 +163,13 @@ impl Emitter<'_> {
                     _ => quote! { let #c = #sin_cos.1; },
                 });
             }
-            self.trig.insert(n, (s, c));
+            self.trig[n] = Some((s, c));
         }
         given.prefix().into_iter().chain(out).collect()
     }
 
     fn expression(&self, id: NodeId) -> (TokenStream, Precedence) {
-        if let Some(name) = self.bound.get(&id) {
+        if let Some(name) = &self.bound[id.0 as usize] {
             return (quote! { #name }, Precedence::Primary);
         }
         let wrap = |(tokens, p): (TokenStream, Precedence), at_least: Precedence| {
@@ -181,11 +182,11 @@ impl Emitter<'_> {
         match self.graph.node(id) {
             Node::Const(bits) => constant(f64::from_bits(bits)),
             Node::Sin(n) => {
-                let s = &self.trig[&n].0;
+                let s = &self.trig_names(n).0;
                 (quote! { #s }, Precedence::Primary)
             }
             Node::Cos(n) => {
-                let c = &self.trig[&n].1;
+                let c = &self.trig_names(n).1;
                 (quote! { #c }, Precedence::Primary)
             }
             Node::Var(j) => {
@@ -213,6 +214,13 @@ impl Emitter<'_> {
                 (quote! { -#a }, Precedence::Unary)
             }
         }
+    }
+
+    /// The names of the sine and cosine of angle `n`, bound by [`Emitter::trig_statements`].
+    fn trig_names(&self, n: usize) -> &(Ident, Ident) {
+        self.trig[n]
+            .as_ref()
+            .expect("every reachable angle has its statements")
     }
 
     /// A constant factor goes first (`0.35 * c1`), as one writes it.

@@ -64,6 +64,11 @@ impl Graph {
         self.nodes[id.0 as usize]
     }
 
+    /// How many nodes the graph has (ids run below it).
+    pub fn node_count(&self) -> usize {
+        self.nodes.len()
+    }
+
     /// The angles referenced by `Sin`/`Cos` nodes.
     pub fn angles(&self) -> &[Angle] {
         &self.angles
