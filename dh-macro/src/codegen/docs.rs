@@ -4,23 +4,45 @@ use crate::symbolic::graph::Counts;
 use crate::symbolic::model::{Named, Reference, SHOWN_TERMS};
 use crate::symbolic::render::text_matrix;
 
+/// A shown transform with its plain text, rendered once for every text it appears in.
+pub struct Rendered<'a> {
+    /// The transform.
+    pub named: &'a Named,
+    /// [`text_matrix`] of it.
+    pub text: String,
+}
+
+/// Every shown transform, rendered.
+pub fn render(shown: &[Named]) -> Vec<Rendered<'_>> {
+    shown
+        .iter()
+        .map(|named| Rendered {
+            named,
+            text: text_matrix(named),
+        })
+        .collect()
+}
+
 /// A ```` ```text ```` block of matrices.
-fn block(matrices: &[&Named]) -> String {
-    let body: Vec<String> = matrices.iter().map(|m| text_matrix(m)).collect();
+fn block(matrices: &[&Rendered]) -> String {
+    let body: Vec<&str> = matrices.iter().map(|m| m.text.as_str()).collect();
     format!("```text\n{}```", body.join("\n"))
 }
 
-fn is_frame(named: &Named) -> bool {
-    matches!(named.reference, Reference::Frame(_) | Reference::Full)
+fn is_frame(rendered: &Rendered) -> bool {
+    matches!(
+        rendered.named.reference,
+        Reference::Frame(_) | Reference::Full
+    )
 }
 
 /// The per-link matrices: each DH row, the base, the tool's DH part and its frame correction.
-pub fn links(shown: &[Named]) -> Vec<&Named> {
+pub fn links<'r, 'a>(shown: &'r [Rendered<'a>]) -> Vec<&'r Rendered<'a>> {
     shown.iter().filter(|n| !is_frame(n)).collect()
 }
 
 /// The cumulative frames and the full chain.
-pub fn frames(shown: &[Named]) -> Vec<&Named> {
+pub fn frames<'r, 'a>(shown: &'r [Rendered<'a>]) -> Vec<&'r Rendered<'a>> {
     shown.iter().filter(|n| is_frame(n)).collect()
 }
 
@@ -38,7 +60,7 @@ pub fn overview(robot: &str, file: &str, counts: &Counts) -> String {
 }
 
 /// Doc of `link_transforms`.
-pub fn link_transforms(shown: &[Named]) -> String {
+pub fn link_transforms(shown: &[Rendered]) -> String {
     format!(
         "The transform of every DH row at joint values `q`: element `i` maps frame `i + 1` into \
          frame `i`.\n\nThe simplified link matrices, then the fixed transforms of the robot's file \
@@ -50,7 +72,7 @@ pub fn link_transforms(shown: &[Named]) -> String {
 }
 
 /// Doc of `frames`.
-pub fn frames_doc(shown: &[Named], dof: usize, omitted: bool) -> String {
+pub fn frames_doc(shown: &[Rendered], dof: usize, omitted: bool) -> String {
     format!(
         "The pose of every frame in the base frame at joint values `q`: element 0 is frame 0 (the \
          base transform), element `i` is frame `i` (`1..={dof}`), the last is the tool frame.\n\n\
@@ -73,7 +95,7 @@ pub fn omitted_note() -> String {
 }
 
 /// Doc of `forward_parts`.
-pub fn forward_parts(full: Option<&Named>) -> String {
+pub fn forward_parts(full: Option<&Rendered>) -> String {
     let matrices = match full {
         Some(full) => block(&[full]),
         None => omitted_note(),

@@ -14,7 +14,7 @@ use quote::quote;
 
 use crate::symbolic::model::Model;
 use crate::symbolic::plan::Plan;
-use crate::symbolic::render::{latex_document, text_document};
+use crate::symbolic::render::latex_document;
 
 /// What the forward-kinematics part of a derive emits.
 pub struct Forward {
@@ -223,9 +223,13 @@ pub fn forward(
     );
 
     let overview = docs::overview(&description.name, file, &counts);
-    let links_doc = docs::link_transforms(&model.shown);
-    let frames_doc = docs::frames_doc(&model.shown, model.dof, model.frames_omitted());
-    let parts_doc = docs::forward_parts(model.full_chain());
+    let rendered = docs::render(&model.shown);
+    let links_doc = docs::link_transforms(&rendered);
+    let frames_doc = docs::frames_doc(&rendered, model.dof, model.frames_omitted());
+    let full_chain = model
+        .full_chain()
+        .and_then(|full| rendered.iter().find(|r| std::ptr::eq(r.named, full)));
+    let parts_doc = docs::forward_parts(full_chain);
     let names_doc = "The joint names, base to tip.";
     let limits_doc =
         "The joint limits (radians or metres), base to tip; `None` where the file gives none.";
@@ -294,7 +298,12 @@ pub fn forward(
     };
 
     let description_tokens = description::tokens(description);
-    let mut text = text_document(&model.shown);
+    // every shown matrix, separated by blank lines
+    let mut text = rendered
+        .iter()
+        .map(|r| r.text.as_str())
+        .collect::<Vec<_>>()
+        .join("\n");
     if model.frames_omitted() {
         text.push('\n');
         text.push_str(&docs::omitted_note());

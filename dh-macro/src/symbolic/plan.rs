@@ -271,7 +271,7 @@ fn links(model: &Model) -> Program {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::symbolic::render::text_document;
+    use crate::symbolic::render::text_matrix;
     use crate::test_robots;
 
     /// The KR210's tool pose as planned today: a change in the simplification or the association
@@ -281,7 +281,9 @@ mod tests {
         let model = Model::new(&test_robots::kr210());
         let plan = Plan::new(&model);
         let counts = plan.forward.counts();
-        println!("{}", text_document(&model.shown));
+        for named in &model.shown {
+            println!("{}", text_matrix(named));
+        }
         let expected = Counts {
             sin_cos: 6,
             multiplications: 49,

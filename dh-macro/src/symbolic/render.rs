@@ -142,11 +142,6 @@ pub fn latex_matrix(named: &Named) -> String {
     )
 }
 
-/// Every shown transform as text, separated by blank lines.
-pub fn text_document(shown: &[Named]) -> String {
-    shown.iter().map(text_matrix).collect::<Vec<_>>().join("\n")
-}
-
 /// Every shown transform in one LaTeX `aligned` environment.
 pub fn latex_document(shown: &[Named]) -> String {
     let lines: Vec<String> = shown.iter().map(latex_matrix).collect();
