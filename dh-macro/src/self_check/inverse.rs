@@ -10,10 +10,13 @@
 //! plan, which is compared with a plan built at run time by the tests
 //! (`tests/tests/inverse_emitted_matches_runtime.rs`).
 
+use std::cell::RefCell;
+
 use dh_runtime::ik::plan::{Mode, Plan, MAX_SOLUTIONS};
+use dh_runtime::nalgebra::Isometry3;
 use dh_runtime::pose::pose_error;
 use dh_runtime::rng::SplitMix64;
-use dh_runtime::{Description, FixedChain, ForwardKinematics, Solutions};
+use dh_runtime::{Description, FixedChain, Solutions};
 
 /// Joint vectors checked.
 pub const SAMPLES: usize = 8;
@@ -22,9 +25,55 @@ pub const SAMPLES: usize = 8;
 /// from the sample's: far above rounding, far below any real mistake.
 const TOLERANCE: f64 = 1e-9;
 
+/// The numeric chain's tool pose (`Chain::end_pose`: base, each DH row's transform, tool,
+/// multiplied in order), each row's transform computed once per joint value: the branches the
+/// solver verifies and the 2π-equivalents of its solutions share most joint values.
+struct Reference {
+    chain: FixedChain<6>,
+    /// For each joint, the values met so far and the row's transform at them.
+    links: RefCell<[Vec<Met>; 6]>,
+}
+
+/// A joint value (its bits) and its DH row's transform.
+type Met = (u64, Isometry3<f64>);
+
+impl Reference {
+    /// The chain's tool pose at `q`.
+    fn forward(&self, q: &[f64; 6]) -> Isometry3<f64> {
+        let chain = self.chain.chain();
+        let mut pose = *chain.base();
+        for (joint, &value) in q.iter().enumerate() {
+            pose *= self.link(joint, value);
+        }
+        pose * *chain.tool()
+    }
+
+    fn link(&self, joint: usize, value: f64) -> Isometry3<f64> {
+        let bits = value.to_bits();
+        if let Some((_, link)) = self.links.borrow()[joint].iter().find(|(b, _)| *b == bits) {
+            return *link;
+        }
+        let link = self
+            .chain
+            .chain()
+            .link_transform(joint, value)
+            .expect("a six-joint chain");
+        self.links.borrow_mut()[joint].push((bits, link));
+        link
+    }
+
+    /// Forgets the joint values met so far (each sample meets its own).
+    fn clear(&self) {
+        self.links.borrow_mut().iter_mut().for_each(Vec::clear);
+    }
+}
+
 /// Checks `plan` against the numeric chain of `description`.
 pub fn run(description: &Description, plan: &Plan) -> Result<(), String> {
-    let chain = FixedChain::<6>::from_description(description).map_err(|e| e.to_string())?;
+    let chain = Reference {
+        chain: FixedChain::<6>::from_description(description).map_err(|e| e.to_string())?,
+        links: RefCell::new(Default::default()),
+    };
     let verify = |_: &[(f64, f64); 6], q: &[f64; 6]| {
         let pose = chain.forward(q);
         (
@@ -42,6 +91,7 @@ pub fn run(description: &Description, plan: &Plan) -> Result<(), String> {
         });
         // Spread over the branches: the drawn pose's branch number `attempt` becomes the sample.
         solutions.clear();
+        chain.clear();
         let pose = chain.forward(&drawn);
         let seed = [0.0; 6];
         if plan
@@ -121,6 +171,32 @@ mod tests {
             let description = load(file);
             run(&description, &Plan::build(&description).unwrap())
                 .unwrap_or_else(|e| panic!("{file}: {e}"));
+        }
+    }
+
+    /// The remembered row transforms give the chain's own pose, bit for bit, whether a joint
+    /// value is met for the first time or again.
+    #[test]
+    fn the_reference_is_the_chain() {
+        use dh_runtime::ForwardKinematics;
+        let description = load("kr210.yaml");
+        let chain = FixedChain::<6>::from_description(&description).unwrap();
+        let reference = Reference {
+            chain: chain.clone(),
+            links: RefCell::new(Default::default()),
+        };
+        let mut rng = SplitMix64::new(7);
+        let mut q: [f64; 6] = std::array::from_fn(|_| rng.uniform(-3.0, 3.0));
+        for _ in 0..20 {
+            // a new value for one joint, the others met before
+            q[(rng.next_u64() % 6) as usize] = rng.uniform(-3.0, 3.0);
+            let (expected, got) = (chain.forward(&q), reference.forward(&q));
+            let bits = |pose: &Isometry3<f64>| {
+                let t = pose.translation.vector;
+                let r = pose.rotation.coords;
+                [t[0], t[1], t[2], r[0], r[1], r[2], r[3]].map(f64::to_bits)
+            };
+            assert_eq!(bits(&got), bits(&expected), "{q:?}");
         }
     }
 
