@@ -13,6 +13,8 @@
 
 use std::collections::HashMap;
 
+use foldhash::fast::FixedState;
+
 /// One generated function body, parsed and compiled to a flat list of operations: its statements,
 /// then the expression of every output entry.
 pub struct Compiled {
@@ -319,7 +321,7 @@ struct Compiler {
     /// Registers pushed so far.
     registers: usize,
     /// The register of each `let`-bound name (a later `let` shadows an earlier one).
-    names: HashMap<String, usize>,
+    names: HashMap<String, usize, FixedState>,
 }
 
 impl Compiler {

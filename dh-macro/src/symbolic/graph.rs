@@ -6,6 +6,8 @@
 
 use std::collections::HashMap;
 
+use foldhash::fast::FixedState;
+
 use super::angle::Angle;
 use super::poly::{Atom, Poly};
 
@@ -49,7 +51,7 @@ pub struct Counts {
 #[derive(Debug, Default, Clone)]
 pub struct Graph {
     nodes: Vec<Node>,
-    index: HashMap<Node, NodeId>,
+    index: HashMap<Node, NodeId, FixedState>,
     angles: Vec<Angle>,
 }
 
