@@ -3,10 +3,14 @@
 # from KUKA's LBR iiwa 14 R820 datasheet (+-170, 120, 170, 120, 170, 120, 175 deg; 85, 85, 100, 75, 130,
 # 135, 135 deg/s).
 # Checked (offline): equals the joint origins of iiwa_stack's iiwa_description/urdf/iiwa14.xacro up to
-# link_ee_kuka to 1e-15 with theta = q at every joint. Redundant (7 joints): no closed-form IK.
+# link_ee_kuka to 1e-15 with theta = q at every joint.
+# Redundant (7 joints): closed form with joint 7 held at the free parameter. Axes 1, 2, 3 meet at
+# the shoulder and axes 5, 6 (and 7) at the wrist, so joints 1-6 are a spherical wrist at the
+# shoulder read from the tool back (the mirrored family); joint 1 would do as well.
 name: KUKA LBR iiwa 14 R820
 convention: standard
-ik: numeric
+ik: closed
+free: joint_7
 joints:   # base to tip; alpha/a are alpha_i/a_i in the standard convention
   - { name: joint_1, alpha: -pi/2, a: 0, d: 0.36,  theta: q1, limits: [-170deg, 170deg], velocity: 85deg }
   - { name: joint_2, alpha: pi/2,  a: 0, d: 0,     theta: q2, limits: [-120deg, 120deg], velocity: 85deg }

@@ -90,9 +90,14 @@ fn located_refusal(
 ) -> String {
     let joints = reason.joints();
     let message = format!("robot `{}`: {reason}", located.description.name);
-    let span = joints
-        .first()
-        .and_then(|&j| located.rows.get(j - 1))
+    // A refused `free:` joint is pointed at where `free:` names it.
+    let free = match reason {
+        dh_runtime::ik::NotClosedForm::FreeJointInMiddle { .. }
+        | dh_runtime::ik::NotClosedForm::FreeJointPrismatic { .. } => located.free.as_ref(),
+        _ => None,
+    };
+    let span = free
+        .or_else(|| joints.first().and_then(|&j| located.rows.get(j - 1)))
         .or(located.ik.as_ref())
         .or(located.rows.first());
     let mut diagnostic = match span {

@@ -74,6 +74,7 @@ fn stubs(input: &syn::DeriveInput, n: &syn::Ident) -> TokenStream {
                 name: ::dh_runtime::__private::Cow::Borrowed(""),
                 convention: ::dh_runtime::Convention::Modified,
                 ik: ::dh_runtime::IkMode::None,
+                free: ::dh_runtime::Free::Auto,
                 joints: ::dh_runtime::__private::Cow::Borrowed(&[]),
                 base: ::dh_runtime::__private::Cow::Borrowed(&[]),
                 tool: ::dh_runtime::__private::Cow::Borrowed(&[]),

@@ -190,6 +190,7 @@ fn import_urdf(
             origin: written.to_string(),
             rows: Vec::new(),
             ik: None,
+            free: None,
         }),
         Ok(Err(load_error)) => Err(render_each(&load_error)),
         Err(_) => Err(vec![format!(

@@ -4,7 +4,7 @@
 use std::borrow::Cow;
 use std::f64::consts::{FRAC_PI_2, PI};
 
-use dh_runtime::{Convention, Description, Elementary, IkMode, Joint, JointKind};
+use dh_runtime::{Convention, Description, Elementary, Free, IkMode, Joint, JointKind};
 
 fn revolute(alpha: f64, a: f64, d: f64, theta: f64, limit: f64) -> Joint {
     Joint::revolute("joint", alpha, a, d, theta).with_limits(-limit, limit)
@@ -34,6 +34,7 @@ pub fn mixed() -> Description {
         name: Cow::Borrowed("mixed"),
         convention: Convention::Standard,
         ik: IkMode::None,
+        free: Free::Auto,
         joints: Cow::Owned(vec![
             revolute(FRAC_PI_2, 0.0, 0.5, 0.0, 3.0),
             revolute(0.0, 0.6, 0.1, -FRAC_PI_2, 2.0),
@@ -59,6 +60,7 @@ pub fn snake(n: usize) -> Description {
         name: Cow::Borrowed("snake"),
         convention: Convention::Standard,
         ik: IkMode::None,
+        free: Free::Auto,
         joints: Cow::Owned(joints),
         base: Cow::Borrowed(&[]),
         tool: Cow::Borrowed(&[]),
@@ -74,6 +76,7 @@ pub fn planar(n: usize) -> Description {
         name: Cow::Borrowed("planar"),
         convention: Convention::Modified,
         ik: IkMode::None,
+        free: Free::Auto,
         joints: Cow::Owned(joints),
         base: Cow::Borrowed(&[]),
         tool: Cow::Owned(vec![Elementary::Tx(0.1)]),

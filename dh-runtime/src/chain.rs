@@ -50,13 +50,13 @@ impl From<JointCountMismatch> for IkError {
 /// `tool:` transforms. Every pose is expressed in the world frame that `base:` starts from.
 ///
 /// ```
-/// use dh_runtime::{Chain, Convention, Description, IkMode, Joint, JointKind};
+/// use dh_runtime::{Chain, Convention, Description, Free, IkMode, Joint, JointKind};
 /// let joint = Joint {
 ///     name: "joint_1".into(), kind: JointKind::Revolute,
 ///     alpha: 0.0, a: 1.0, d: 0.0, theta: 0.0, sign: 1.0, limits: None, velocity: None,
 /// };
 /// let description = Description {
-///     name: "one link".into(), convention: Convention::Standard, ik: IkMode::None,
+///     name: "one link".into(), convention: Convention::Standard, ik: IkMode::None, free: Free::Auto,
 ///     joints: vec![joint].into(), base: (&[][..]).into(), tool: (&[][..]).into(),
 /// };
 /// let chain = Chain::new(&description);

@@ -11,13 +11,13 @@
 //! [`SplitMix64`], so a run is reproducible from its seed. The checks allocate nothing per sample.
 //!
 //! ```
-//! use dh_runtime::{check, Chain, Convention, Description, FixedChain, IkMode, Joint, JointKind};
+//! use dh_runtime::{check, Chain, Convention, Description, FixedChain, Free, IkMode, Joint, JointKind};
 //! let joint = Joint {
 //!     name: "j".into(), kind: JointKind::Revolute,
 //!     alpha: 0.5, a: 1.0, d: 0.2, theta: 0.0, sign: 1.0, limits: None, velocity: None,
 //! };
 //! let description = Description {
-//!     name: "two links".into(), convention: Convention::Modified, ik: IkMode::None,
+//!     name: "two links".into(), convention: Convention::Modified, ik: IkMode::None, free: Free::Auto,
 //!     joints: vec![joint.clone(), joint].into(), base: (&[][..]).into(), tool: (&[][..]).into(),
 //! };
 //! let chain = Chain::new(&description);
@@ -33,7 +33,7 @@ use core::ops::Deref;
 use crate::chain::JointCountMismatch;
 use crate::pose::pose_error;
 use crate::rng::SplitMix64;
-use crate::{Chain, ForwardKinematics, IkError, InverseKinematics};
+use crate::{Chain, ForwardKinematics, IkError, InverseKinematics, RedundantInverseKinematics};
 
 /// A returned solution must equal the source joint vector within this, in every joint (radians or
 /// metres), for the round trip of [`inverse`] to count it as found.
@@ -273,7 +273,49 @@ pub fn inverse<const N: usize, K: InverseKinematics<N> + ?Sized>(
     chain: &Chain,
     samples: usize,
     seed: u64,
+    keep: impl FnMut(&[f64; N]) -> bool,
+) -> Result<InverseReport, JointCountMismatch> {
+    round_trip(
+        ik,
+        chain,
+        samples,
+        seed,
+        keep,
+        |pose, _| ik.inverse(pose),
+        false,
+    )
+}
+
+/// [`inverse`] for a redundant arm: `ik.inverse_at` at each vector's own free parameter must
+/// contain it, and `ik.inverse_nearest` seeded near q, which searches the whole family, must
+/// return a solution that reproduces the pose and is no farther from the seed than q (within
+/// [`ROUND_TRIP_TOLERANCE`]).
+pub fn inverse_redundant<const N: usize, K: RedundantInverseKinematics<N> + ?Sized>(
+    ik: &K,
+    chain: &Chain,
+    samples: usize,
+    seed: u64,
+    keep: impl FnMut(&[f64; N]) -> bool,
+) -> Result<InverseReport, JointCountMismatch> {
+    round_trip(
+        ik,
+        chain,
+        samples,
+        seed,
+        keep,
+        |pose, q| ik.inverse_at(pose, ik.free_of(q)),
+        true,
+    )
+}
+
+fn round_trip<const N: usize, K: InverseKinematics<N> + ?Sized>(
+    ik: &K,
+    chain: &Chain,
+    samples: usize,
+    seed: u64,
     mut keep: impl FnMut(&[f64; N]) -> bool,
+    solve: impl Fn(&nalgebra::Isometry3<f64>, &[f64; N]) -> Result<K::Solutions, IkError>,
+    family: bool,
 ) -> Result<InverseReport, JointCountMismatch> {
     check_dof::<N>(chain)?;
     let joints = &chain.description().joints;
@@ -307,7 +349,7 @@ pub fn inverse<const N: usize, K: InverseKinematics<N> + ?Sized>(
         // lies closer to the seed (near a singularity two branches can be that close).
         let mut expected_nearest = q;
         let mut expected_distance = squared_distance(&q, &near);
-        match ik.inverse(&pose) {
+        match solve(&pose, &q) {
             Ok(solutions) => {
                 report.solutions += solutions.len();
                 for solution in solutions.iter() {
@@ -343,9 +385,17 @@ pub fn inverse<const N: usize, K: InverseKinematics<N> + ?Sized>(
                 .first_miss
                 .get_or_insert_with(|| JointVector::new(&q));
         }
-        let nearest_ok = ik
-            .inverse_nearest(&pose, &near)
-            .is_ok_and(|n| max_difference(&n, &expected_nearest) <= ROUND_TRIP_TOLERANCE);
+        let nearest_ok = ik.inverse_nearest(&pose, &near).is_ok_and(|n| {
+            if family {
+                let (position, orientation) = pose_error(&chain.end_pose_unchecked(&n), &pose);
+                position <= ROUND_TRIP_TOLERANCE
+                    && orientation <= ROUND_TRIP_TOLERANCE
+                    && squared_distance(&n, &near).sqrt()
+                        <= squared_distance(&q, &near).sqrt() + ROUND_TRIP_TOLERANCE
+            } else {
+                max_difference(&n, &expected_nearest) <= ROUND_TRIP_TOLERANCE
+            }
+        });
         if !nearest_ok {
             report.nearest_misses += 1;
         }

@@ -29,6 +29,18 @@ pub enum IkMode {
     None,
 }
 
+/// Which parameter a 7-joint arm's closed-form inverse kinematics leaves free (the YAML's
+/// `free:`): the one-parameter family of solutions of a pose is indexed by it.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum Free {
+    /// Not written: the compiler picks a joint whose locking leaves a solvable 6-joint chain (the
+    /// last joint, else the first) and the rustdoc and `dh show` say which.
+    #[default]
+    Auto,
+    /// This joint (0-based index) is held at the parameter's value.
+    Joint(usize),
+}
+
 /// Whether a joint turns (its variable is in θ) or slides (its variable is in d).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum JointKind {
@@ -173,6 +185,8 @@ pub struct Description {
     pub convention: Convention,
     /// Which inverse kinematics to provide.
     pub ik: IkMode,
+    /// What a 7-joint arm's closed form leaves free (ignored otherwise).
+    pub free: Free,
     /// The DH rows, base to tip; never empty.
     pub joints: Cow<'static, [Joint]>,
     /// Fixed transforms before the first joint, applied left to right.

@@ -12,13 +12,13 @@ use crate::{Chain, Description, ForwardKinematics, IkError, InverseKinematics, S
 /// A [`Chain`] of exactly `N` joints, with the options of its numeric inverse kinematics.
 ///
 /// ```
-/// use dh_runtime::{Chain, Convention, Description, FixedChain, ForwardKinematics, IkMode, Joint, JointKind};
+/// use dh_runtime::{Chain, Convention, Description, FixedChain, ForwardKinematics, Free, IkMode, Joint, JointKind};
 /// let joint = Joint {
 ///     name: "slide".into(), kind: JointKind::Prismatic,
 ///     alpha: 0.0, a: 0.0, d: 0.0, theta: 0.0, sign: 1.0, limits: None, velocity: None,
 /// };
 /// let description = Description {
-///     name: "one slide".into(), convention: Convention::Modified, ik: IkMode::Numeric,
+///     name: "one slide".into(), convention: Convention::Modified, ik: IkMode::Numeric, free: Free::Auto,
 ///     joints: vec![joint].into(), base: (&[][..]).into(), tool: (&[][..]).into(),
 /// };
 /// let slide = FixedChain::<1>::from_description(&description).unwrap();

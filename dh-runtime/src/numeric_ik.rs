@@ -205,13 +205,13 @@ const MIN_DAMPING: f64 = 1e-12;
 ///
 /// ```
 /// use dh_runtime::numeric_ik::{inverse_nearest, NumericIkOptions};
-/// use dh_runtime::{Chain, Convention, Description, IkMode, Joint, JointKind};
+/// use dh_runtime::{Chain, Convention, Description, Free, IkMode, Joint, JointKind};
 /// let joint = |a| Joint {
 ///     name: "j".into(), kind: JointKind::Revolute,
 ///     alpha: 0.0, a, d: 0.0, theta: 0.0, sign: 1.0, limits: None, velocity: None,
 /// };
 /// let planar = Description {
-///     name: "planar".into(), convention: Convention::Standard, ik: IkMode::Numeric,
+///     name: "planar".into(), convention: Convention::Standard, ik: IkMode::Numeric, free: Free::Auto,
 ///     joints: vec![joint(1.0), joint(1.0)].into(), base: (&[][..]).into(), tool: (&[][..]).into(),
 /// };
 /// let chain = Chain::new(&planar);

@@ -43,6 +43,32 @@ pub trait InverseKinematics<const N: usize>: ForwardKinematics<N> {
     ) -> Result<[f64; N], IkError>;
 }
 
+/// Inverse kinematics of a redundant arm (7 joints for 6 pose coordinates): the solutions of a
+/// pose form a one-parameter family, indexed by the free parameter (for a generated closed-form
+/// robot, the angle of the joint its YAML's `free:` names, or the compiler chose).
+///
+/// Its [`InverseKinematics`] is [`inverse_at`](Self::inverse_at) at
+/// [`reference`](Self::reference) for `inverse` and `inverse_branches`, and for `inverse_nearest`
+/// the closest solution over the whole family (a 1D search over the parameter seeded at
+/// [`free_of`](Self::free_of)`(current)`).
+pub trait RedundantInverseKinematics<const N: usize>: InverseKinematics<N> {
+    /// Every solution within the joint limits with the free parameter at `free` (every
+    /// configuration branch, each 2π-equivalent within the limits, each verified by forward
+    /// kinematics); an [`IkError::OutsideLimits`] naming the free joint when `free` lies outside
+    /// its limits.
+    fn inverse_at(&self, pose: &Isometry3<f64>, free: f64) -> Result<Self::Solutions, IkError>;
+
+    /// The free parameter of the configuration `q`: `inverse_at(forward(q), free_of(q))` contains
+    /// `q`.
+    fn free_of(&self, q: &[f64; N]) -> f64;
+
+    /// The parameter value `inverse` and `inverse_branches` use.
+    fn reference(&self) -> f64;
+
+    /// The range the parameter may take: `(lower, upper)`.
+    fn free_range(&self) -> (f64, f64);
+}
+
 /// Position-only inverse kinematics of a 6-joint arm with its wrist held: joints 4–6 keep given
 /// values and joints 1–3 alone put the tool point (the origin of the tool frame) at a commanded
 /// position; the orientation is whatever that leaves. What a transport move needs when only the

@@ -16,9 +16,7 @@ use std::time::Duration;
 use criterion::{criterion_group, criterion_main, BenchmarkGroup, Criterion, Throughput};
 use dh_runtime::numeric_ik::{self, NumericIkOptions};
 use dh_runtime::rng::SplitMix64;
-use dh_runtime::{
-    check, Chain, Description, FixedChain, ForwardKinematics, InverseKinematics, Jacobian,
-};
+use dh_runtime::{check, Chain, Description, FixedChain, ForwardKinematics, Jacobian};
 use robots::{Iiwa14, Kr210};
 
 #[allow(dead_code)]
@@ -137,10 +135,16 @@ fn iiwa14(c: &mut Criterion) {
     let mut group = c.benchmark_group("iiwa14_numeric_ik");
     group.throughput(Throughput::Elements(POSES as u64));
     group.bench_function("generated_inverse_nearest", |b| {
-        // what `Iiwa14.inverse_nearest` runs now
+        // what an `ik: numeric` robot's `inverse_nearest` runs
         b.iter(|| {
             for (pose, seed) in poses.iter().zip(&seeds) {
-                let _ = black_box(Iiwa14.inverse_nearest(black_box(pose), black_box(seed)));
+                let _ = black_box(numeric_ik::inverse_nearest_generated(
+                    &Iiwa14,
+                    &description.joints,
+                    black_box(pose),
+                    black_box(seed),
+                    &options,
+                ));
             }
         })
     });

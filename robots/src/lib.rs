@@ -23,10 +23,17 @@ pub struct AbbIrb2400;
 #[dh(file = "m20ia.yaml")]
 pub struct FanucM20ia;
 
-/// The KUKA LBR iiwa 14 R820 (`iiwa14.yaml`, standard DH convention, 7 joints, numeric IK).
+/// The KUKA LBR iiwa 14 R820 (`iiwa14.yaml`, standard DH convention, 7 joints): closed-form IK
+/// with joint 7 held at the free parameter (`RedundantInverseKinematics<7>`).
 #[derive(dh_macro::Kinematics)]
 #[dh(file = "iiwa14.yaml")]
 pub struct Iiwa14;
+
+/// The Franka Emika Panda (`panda.yaml`, modified DH convention, 7 joints): closed-form IK with
+/// joint 7 held at the free parameter (`RedundantInverseKinematics<7>`).
+#[derive(dh_macro::Kinematics)]
+#[dh(file = "panda.yaml")]
+pub struct Panda;
 
 /// The Stanford arm (`stanford.yaml`, standard DH convention, prismatic joint 3, closed-form IK:
 /// axes 1 and 2 meet, so the boom's length is a quadratic and joints 1 and 2 subproblem 2).

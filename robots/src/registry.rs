@@ -21,7 +21,7 @@ use dh_runtime::ik::Plan;
 use dh_runtime::nalgebra::{Isometry3, Point3};
 use dh_runtime::{Chain, Description, IkError, JointCountMismatch, Limits, LoadError};
 
-use builtin::{Builtin, Texts};
+use builtin::{Builtin, RedundantFns, Texts};
 /// The outcome of [`Robot::check_forward`] (see [`dh_runtime::check::forward`]).
 pub use dh_runtime::check::ForwardReport as ForwardCheck;
 /// The outcome of [`Robot::check_inverse`] (see [`dh_runtime::check::inverse`]).
@@ -144,6 +144,17 @@ impl From<IkError> for RobotError {
     }
 }
 
+/// The free parameter of a redundant arm's closed form.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Redundancy {
+    /// The joint held at the parameter (0-based).
+    pub joint: usize,
+    /// The value `inverse` uses.
+    pub reference: f64,
+    /// The range the parameter may take.
+    pub range: (f64, f64),
+}
+
 /// What computes a robot's kinematics, and what its forward kinematics is checked against, for
 /// tools to say which answered.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -245,6 +256,22 @@ pub trait Robot: Send + Sync {
 
     /// What computes the kinematics.
     fn backends(&self) -> Backends;
+
+    /// The free parameter of a redundant arm's closed form (which joint is held, its reference
+    /// value and range); `None` for other robots.
+    fn redundancy(&self) -> Option<Redundancy> {
+        None
+    }
+
+    /// Every solution within the joint limits with the free parameter at `free` (see
+    /// [`RedundantInverseKinematics::inverse_at`](dh_runtime::RedundantInverseKinematics::inverse_at));
+    /// [`IkError::NotSupported`] for a robot without [`redundancy`](Self::redundancy).
+    fn inverse_at(&self, _pose: &Isometry3<f64>, _free: f64) -> Result<Vec<Vec<f64>>, RobotError> {
+        Err(RobotError::Ik(IkError::NotSupported {
+            reason: "a free parameter belongs to a 7-joint arm with closed-form inverse kinematics"
+                .into(),
+        }))
+    }
 
     /// Why a description that asks for the closed form (`ik: closed`) is answered by the numeric
     /// solver, if it is: a description loaded at run time whose arm is in no closed-form family.
@@ -357,6 +384,7 @@ macro_rules! generated {
             plan: $plan,
             most_solutions: $most,
             position_nearest: $position,
+            redundant: None,
             texts: Texts {
                 symbolic_text: crate::$ty::SYMBOLIC_TEXT,
                 symbolic_latex: crate::$ty::SYMBOLIC_LATEX,
@@ -386,9 +414,56 @@ macro_rules! closed {
     };
 }
 
+/// Adapts a generated 7-joint closed-form robot type (`robots::Iiwa14`, …) to [`Robot`], with its
+/// free parameter.
+macro_rules! redundant {
+    ($name:literal, $ty:ident) => {
+        Box::new(Builtin::<7, crate::$ty> {
+            name: $name,
+            chain: Chain::new(&crate::$ty::DESCRIPTION),
+            kinematics: crate::$ty,
+            frames: |q| crate::$ty::frames(q).to_vec(),
+            plan: None,
+            most_solutions: crate::$ty::MOST_SOLUTIONS,
+            position_nearest: None,
+            redundant: Some(RedundantFns {
+                redundancy: Redundancy {
+                    joint: crate::$ty::FREE_JOINT,
+                    reference: crate::$ty::IK_PLAN.reference,
+                    range: crate::$ty::IK_PLAN.range(),
+                },
+                at: |pose, free| {
+                    let solutions = dh_runtime::RedundantInverseKinematics::inverse_at(
+                        &crate::$ty,
+                        pose,
+                        free,
+                    )?;
+                    Ok(solutions.iter().map(|q| q.to_vec()).collect())
+                },
+                check: |chain, samples, seed| {
+                    dh_runtime::check::inverse_redundant::<7, _>(
+                        &crate::$ty,
+                        chain,
+                        samples,
+                        seed,
+                        |_| true,
+                    )
+                },
+            }),
+            texts: Texts {
+                symbolic_text: crate::$ty::SYMBOLIC_TEXT,
+                symbolic_latex: crate::$ty::SYMBOLIC_LATEX,
+                symbolic_jacobian_text: crate::$ty::SYMBOLIC_JACOBIAN_TEXT,
+                symbolic_jacobian_latex: crate::$ty::SYMBOLIC_JACOBIAN_LATEX,
+                generated_source: crate::$ty::GENERATED_SOURCE,
+            },
+        })
+    };
+}
+
 /// The command-line names of the built-in robots, in the order [`builtin`] lists them.
-pub const NAMES: [&str; 9] = [
-    "kr210", "puma560", "irb2400", "m20ia", "ur5", "ur10e", "stanford", "iiwa14", "jaco2",
+pub const NAMES: [&str; 10] = [
+    "kr210", "puma560", "irb2400", "m20ia", "ur5", "ur10e", "stanford", "iiwa14", "panda", "jaco2",
 ];
 
 /// The built-in robot called `name` (case-insensitive).
@@ -402,7 +477,8 @@ pub fn find(name: &str) -> Result<Box<dyn Robot>, RobotError> {
         "ur5" => closed!("ur5", Ur5),
         "ur10e" => closed!("ur10e", Ur10e),
         "stanford" => closed!("stanford", StanfordArm),
-        "iiwa14" => generated!("iiwa14", Iiwa14, 7, plan: None, most: numeric),
+        "iiwa14" => redundant!("iiwa14", Iiwa14),
+        "panda" => redundant!("panda", Panda),
         "jaco2" => generated!("jaco2", Jaco2, 6, plan: None, most: numeric),
         _ => {
             return Err(RobotError::UnknownRobot {

@@ -103,7 +103,8 @@ fn robots_lists_every_built_in_robot() {
         ("ur5", 6, "closed"),
         ("ur10e", 6, "closed"),
         ("stanford", 6, "closed"),
-        ("iiwa14", 7, "numeric"),
+        ("iiwa14", 7, "closed"),
+        ("panda", 7, "closed"),
         ("jaco2", 6, "numeric"),
     ] {
         let line = out

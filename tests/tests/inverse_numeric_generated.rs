@@ -1,5 +1,6 @@
 //! `ik: numeric`: the generated `InverseKinematics` of arms outside the closed-form class runs the
-//! runtime's numeric solver, seeded by `current`.
+//! runtime's numeric solver, seeded by `current` (for a 7-joint arm, which is closed form now,
+//! the same solver on its generated kinematics: `inverse_nearest_generated`).
 
 use dh_runtime::rng::SplitMix64;
 use dh_runtime::{ForwardKinematics, IkError, InverseKinematics};
@@ -22,7 +23,14 @@ fn seven_joint_arm_reaches_poses_from_a_nearby_seed() {
         let source = random_within(&Iiwa14::LIMITS, &mut rng);
         let pose = Iiwa14.forward(&source);
         let seed = source.map(|q| q + rng.uniform(-0.05, 0.05));
-        let q = Iiwa14.inverse_nearest(&pose, &seed).unwrap();
+        let q = dh_runtime::numeric_ik::inverse_nearest_generated(
+            &Iiwa14,
+            &Iiwa14::DESCRIPTION.joints,
+            &pose,
+            &seed,
+            &dh_runtime::numeric_ik::NumericIkOptions::DEFAULT,
+        )
+        .unwrap();
         let (position, angle) = dh_runtime::pose::pose_error(&Iiwa14.forward(&q), &pose);
         assert!(
             position < 1e-9 && angle < 1e-9,
@@ -51,7 +59,7 @@ fn curved_wrist_arm_finds_solutions_from_its_seeds() {
 fn numeric_inverse_rejects_bad_input() {
     let nan = dh_runtime::nalgebra::Isometry3::translation(f64::NAN, 0.0, 0.0);
     assert!(matches!(
-        Iiwa14.inverse_nearest(&nan, &[0.0; 7]),
+        Jaco2.inverse_nearest(&nan, &[0.0; 6]),
         Err(IkError::InvalidPose { .. })
     ));
 }

@@ -193,7 +193,38 @@ fn unknown_top_level_key() {
         2,
         1,
         "joint",
-        &["unknown key `joint`, expected one of `name`, `convention`, `ik`, `joints`, `base`, `tool`", "did you mean `joints`?"],
+        &["unknown key `joint`, expected one of `name`, `convention`, `ik`, `free`, `joints`, `base`, `tool`", "did you mean `joints`?"],
+    );
+}
+
+#[test]
+fn free_on_an_arm_without_seven_joints() {
+    assert_single(
+        "name: x\nfree: j1\njoints:\n  - { name: j1, alpha: 0, a: 0, d: 0, theta: q1 }\n",
+        2,
+        7,
+        "free",
+        &["`free:` names the joint a 7-joint arm's closed form leaves free; this arm has 1 joints"],
+    );
+}
+
+#[test]
+fn free_names_a_joint() {
+    let seven: String = (1..=7)
+        .map(|i| format!("  - {{ name: j{i}, alpha: 0, a: 0, d: 0, theta: q{i} }}\n"))
+        .collect();
+    let robot = dh_runtime::Description::from_yaml_str(
+        &format!("name: x\nfree: j7\njoints:\n{seven}"),
+        "x.yaml",
+    )
+    .unwrap();
+    assert_eq!(robot.free, dh_runtime::Free::Joint(6));
+    assert_single(
+        &format!("name: x\nfree: j8\njoints:\n{seven}"),
+        2,
+        7,
+        "free",
+        &["unknown joint name `j8`, expected `j1`, `j2`"],
     );
 }
 

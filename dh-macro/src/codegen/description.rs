@@ -1,6 +1,6 @@
 //! The description as a `const` expression of `::dh_runtime` types (every `Cow` borrowed).
 
-use dh_runtime::{Convention, Description, Elementary, IkMode, Joint, JointKind, Limits};
+use dh_runtime::{Convention, Description, Elementary, Free, IkMode, Joint, JointKind, Limits};
 use proc_macro2::TokenStream;
 use quote::quote;
 
@@ -18,6 +18,10 @@ pub fn tokens(description: &Description) -> TokenStream {
         IkMode::Numeric => quote! { Numeric },
         IkMode::None => quote! { None },
     };
+    let free = match description.free {
+        Free::Auto => quote! { Auto },
+        Free::Joint(index) => quote! { Joint(#index) },
+    };
     let joints = description.joints.iter().map(joint);
     let base = description.base.iter().map(elementary);
     let tool = description.tool.iter().map(elementary);
@@ -26,6 +30,7 @@ pub fn tokens(description: &Description) -> TokenStream {
             name: #name,
             convention: ::dh_runtime::Convention::#convention,
             ik: ::dh_runtime::IkMode::#ik,
+            free: ::dh_runtime::Free::#free,
             joints: ::dh_runtime::__private::Cow::Borrowed(&[#(#joints),*]),
             base: ::dh_runtime::__private::Cow::Borrowed(&[#(#base),*]),
             tool: ::dh_runtime::__private::Cow::Borrowed(&[#(#tool),*]),

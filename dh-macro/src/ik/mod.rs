@@ -3,14 +3,16 @@
 //! `ik: closed` (the default) builds the arm's plan ([`dh_runtime::ik::plan::Plan::build`]),
 //! runs the IK self-check on it (`self_check::inverse`) and emits it ([`closed`]); an arm outside
 //! the families is a compile error that says what was found, points at the rows of the joints
-//! involved and says how to proceed. `ik: numeric` emits the runtime's numeric solver
+//! involved and says how to proceed. A 7-joint arm holds its first or last joint at the free
+//! parameter and solves the other six by their plan ([`redundant`]). `ik: numeric` emits the runtime's numeric solver
 //! ([`numeric`]); `ik: none` emits nothing.
 
 mod closed;
 mod numeric;
 mod plan_literal;
+mod redundant;
 
-use dh_runtime::ik::plan::{most_solutions, NotClosedForm, Plan};
+use dh_runtime::ik::plan::{most_solutions, NotClosedForm, Plan, Redundant};
 use dh_runtime::{Description, IkMode};
 use proc_macro2::TokenStream;
 
@@ -33,6 +35,17 @@ pub fn emit(
     match description.ik {
         IkMode::None => Ok(TokenStream::new()),
         IkMode::Numeric => Ok(numeric::emit(description, ident)),
+        IkMode::Closed if description.dof() == 7 => {
+            let plan = Redundant::build(description).map_err(Refusal::NotClosedForm)?;
+            crate::self_check::inverse_redundant(description, &plan).map_err(Refusal::SelfCheck)?;
+            Ok(redundant::emit(
+                description,
+                &plan,
+                most_solutions(&plan.plan),
+                ident,
+                sin_cos_forward,
+            ))
+        }
         IkMode::Closed => {
             let plan = Plan::build(description).map_err(Refusal::NotClosedForm)?;
             crate::self_check::inverse(description, &plan).map_err(Refusal::SelfCheck)?;
@@ -65,6 +78,56 @@ mod tests {
             // `InversePositionKinematics`.
             assert_eq!(file.items.len(), 4);
         }
+    }
+
+    #[test]
+    fn seven_joint_closed_form_parses_as_items() {
+        for file in ["iiwa14.yaml", "panda.yaml"] {
+            let tokens = emit(&load(file), &syn::parse_quote!(Robot), true)
+                .unwrap_or_else(|e| panic!("{file}: {e:?}"));
+            let file: syn::File = syn::parse2(tokens).unwrap();
+            // The inherent items, `InverseKinematics<7>` and `RedundantInverseKinematics<7>`.
+            assert_eq!(file.items.len(), 3);
+        }
+    }
+
+    #[test]
+    fn a_seven_joint_arm_holds_a_joint_that_works() {
+        use dh_runtime::ik::plan::Held;
+        use dh_runtime::Free;
+        // Without `free:` the last joint, which works for both arms.
+        for file in ["iiwa14.yaml", "panda.yaml"] {
+            let mut description = load(file);
+            description.free = Free::Auto;
+            let plan = Redundant::build(&description).unwrap();
+            assert_eq!(plan.held, Held::Last, "{file}");
+            assert_eq!(
+                plan.plan.family_name(),
+                "spherical wrist at the shoulder (mirrored)"
+            );
+        }
+        // The iiwa with joint 1 held: the forward spherical wrist (axes 5, 6, 7 meet).
+        let mut iiwa = load("iiwa14.yaml");
+        iiwa.free = Free::Joint(0);
+        let plan = Redundant::build(&iiwa).unwrap();
+        assert_eq!(plan.held, Held::First);
+        assert_eq!(plan.plan.family_name(), "spherical wrist");
+        crate::self_check::inverse_redundant(&iiwa, &plan).unwrap();
+        // The Panda with joint 1 held leaves no family (axes 5, 6, 7 do not meet).
+        let mut panda = load("panda.yaml");
+        panda.free = Free::Joint(0);
+        let message = Redundant::build(&panda).unwrap_err().to_string();
+        assert!(
+            message.starts_with(
+                "no closed-form inverse kinematics with joint 1 free: the other six joints have none"
+            ),
+            "{message}"
+        );
+        // A middle joint is refused, naming the joints that work.
+        panda.free = Free::Joint(3);
+        let refusal = Redundant::build(&panda).unwrap_err();
+        assert!(refusal.to_string().ends_with("joint 7 works"), "{refusal}");
+        assert!(refusal.help().contains("joint 7"), "{}", refusal.help());
     }
 
     #[test]

@@ -2,7 +2,7 @@
 //! generated robot holds and runs.
 
 use dh_runtime::ik::plan::{
-    Elbow, Family, Parallel, Plan, Position, Shoulder, Spherical, Third, Wrist,
+    Elbow, Family, Held, Parallel, Plan, Position, Redundant, Shoulder, Spherical, Third, Wrist,
 };
 use proc_macro2::TokenStream;
 use quote::quote;
@@ -11,6 +11,33 @@ use crate::literal::{typed_float as float, vector};
 
 /// The plan as a `const` expression in the robot's `impl` (its limits are `Self::LIMITS`).
 pub fn plan(plan: &Plan) -> TokenStream {
+    with_limits(plan, quote!(Self::LIMITS))
+}
+
+/// The plan of a 7-joint arm with one joint held, as a `const` expression in the robot's `impl`:
+/// the 6-joint chain's limits are the robot's `LIMITS` without the held joint's.
+pub fn redundant(redundant: &Redundant) -> TokenStream {
+    let (held, chain) = match redundant.held {
+        Held::First => (quote!(First), [1usize, 2, 3, 4, 5, 6]),
+        Held::Last => (quote!(Last), [0usize, 1, 2, 3, 4, 5]),
+    };
+    let index = redundant.held_index();
+    let plan = with_limits(&redundant.plan, quote!([#(Self::LIMITS[#chain]),*]));
+    let (axis, point) = (vector(&redundant.axis), vector(&redundant.point));
+    let reference = float(redundant.reference);
+    quote! {
+        ::dh_runtime::__private::Redundant {
+            plan: #plan,
+            held: ::dh_runtime::__private::Held::#held,
+            axis: #axis,
+            point: #point,
+            limits: Self::LIMITS[#index],
+            reference: #reference,
+        }
+    }
+}
+
+fn with_limits(plan: &Plan, limits: TokenStream) -> TokenStream {
     let family = match &plan.family {
         Family::Spherical(s) => {
             let s = spherical(s);
@@ -28,7 +55,7 @@ pub fn plan(plan: &Plan) -> TokenStream {
         ::dh_runtime::__private::Plan {
             family: #family,
             reversed: #reversed,
-            limits: Self::LIMITS,
+            limits: #limits,
             prismatic: [#(#prismatic),*],
         }
     }

@@ -12,11 +12,11 @@
 
 use std::cell::RefCell;
 
-use dh_runtime::ik::plan::{Mode, Plan, MAX_SOLUTIONS};
+use dh_runtime::ik::plan::{Mode, Plan, Redundant, MAX_SOLUTIONS};
 use dh_runtime::nalgebra::Isometry3;
 use dh_runtime::pose::pose_error;
 use dh_runtime::rng::SplitMix64;
-use dh_runtime::{Description, FixedChain, Solutions};
+use dh_runtime::{Description, FixedChain, ForwardKinematics, Solutions};
 
 /// Joint vectors checked.
 pub const SAMPLES: usize = 8;
@@ -132,6 +132,95 @@ pub fn run(description: &Description, plan: &Plan) -> Result<(), String> {
     Ok(())
 }
 
+/// Checks the plan of a 7-joint arm with one joint held against the numeric chain of
+/// `description`: at [`SAMPLES`] joint vectors spread over the branches (and over the free
+/// parameter's range), each sample must be among the solutions at its own parameter value and
+/// every solution must reproduce the pose.
+pub fn run_redundant(description: &Description, plan: &Redundant) -> Result<(), String> {
+    let chain = FixedChain::<7>::from_description(description).map_err(|e| e.to_string())?;
+    let verify = |_: &[(f64, f64); 7], q: &[f64; 7]| {
+        let pose = chain.forward(q);
+        (
+            pose.rotation.to_rotation_matrix().into_inner(),
+            pose.translation.vector,
+        )
+    };
+    let name = |j: usize| description.joints[j].name.clone();
+    let held = plan.held_index();
+    let family = plan.plan.family_name();
+    let mut rng = SplitMix64::new(0x7e_5e1f);
+    let mut solutions = Box::new(Solutions::<7, MAX_SOLUTIONS>::new());
+    for attempt in 0..SAMPLES {
+        let drawn: [f64; 7] = std::array::from_fn(|j| {
+            let (lower, upper) = description.joints[j].sample_range();
+            rng.uniform(lower, upper)
+        });
+        let free = drawn[held];
+        solutions.clear();
+        let pose = chain.forward(&drawn);
+        if let Err(error) = plan.solve_at_into(
+            &pose,
+            free,
+            &[0.0; 7],
+            Mode::Branches,
+            &mut solutions,
+            verify,
+            name,
+        ) {
+            return Err(redundant_failure(
+                family,
+                &drawn,
+                &format!("failed: {error}"),
+            ));
+        }
+        let sample = solutions[attempt % solutions.len()];
+        let pose = chain.forward(&sample);
+        solutions.clear();
+        if let Err(error) = plan.solve_at_into(
+            &pose,
+            plan.free_of(&sample),
+            &sample,
+            Mode::Every,
+            &mut solutions,
+            verify,
+            name,
+        ) {
+            return Err(redundant_failure(
+                family,
+                &sample,
+                &format!("failed: {error}"),
+            ));
+        }
+        let found = solutions.iter().any(|q| {
+            q.iter()
+                .zip(&sample)
+                .all(|(a, b)| (a - b).abs() <= TOLERANCE)
+        });
+        if !found {
+            return Err(redundant_failure(family, &sample, "did not return it"));
+        }
+        for q in solutions.iter() {
+            let (position, angle) = pose_error(&chain.forward(q), &pose);
+            if position > TOLERANCE || angle > TOLERANCE {
+                return Err(redundant_failure(
+                    family,
+                    &sample,
+                    &format!("returned {q:?}, which misses it by {position:e} m, {angle:e} rad"),
+                ));
+            }
+        }
+    }
+    Ok(())
+}
+
+fn redundant_failure(family: &str, q: &[f64; 7], what: &str) -> String {
+    format!(
+        "dh-macro's IK self-check failed: for the pose of {q:?} at its own free parameter the \
+         closed-form plan of the six joints left ({family}) {what}. No code was generated. This \
+         is a bug in dh-macro: please report it with the YAML file."
+    )
+}
+
 fn failure(
     plan: &Plan,
     pose: &dh_runtime::nalgebra::Isometry3<f64>,
@@ -178,7 +267,6 @@ mod tests {
     /// value is met for the first time or again.
     #[test]
     fn the_reference_is_the_chain() {
-        use dh_runtime::ForwardKinematics;
         let description = load("kr210.yaml");
         let chain = FixedChain::<6>::from_description(&description).unwrap();
         let reference = Reference {
@@ -197,6 +285,19 @@ mod tests {
                 [t[0], t[1], t[2], r[0], r[1], r[2], r[3]].map(f64::to_bits)
             };
             assert_eq!(bits(&got), bits(&expected), "{q:?}");
+        }
+    }
+
+    #[test]
+    fn the_seven_joint_plans_pass_and_a_wrong_axis_is_caught() {
+        for file in ["iiwa14.yaml", "panda.yaml"] {
+            let description = load(file);
+            let plan = Redundant::build(&description).unwrap();
+            run_redundant(&description, &plan).unwrap_or_else(|e| panic!("{file}: {e}"));
+            let mut wrong = plan;
+            wrong.point[0] += 1e-3;
+            let message = run_redundant(&description, &wrong).unwrap_err();
+            assert!(message.contains("IK self-check failed"), "{message}");
         }
     }
 

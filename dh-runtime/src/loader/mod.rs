@@ -222,6 +222,8 @@ pub struct Located {
     pub rows: Vec<Span>,
     /// Where the `ik:` value is written, if it is.
     pub ik: Option<Span>,
+    /// Where the `free:` value is written, if it is.
+    pub free: Option<Span>,
 }
 
 impl Located {
@@ -267,6 +269,9 @@ impl Located {
                     .collect(),
                 ik: validator
                     .ik
+                    .map(|mark| Span::at(source, mark.line, mark.column)),
+                free: validator
+                    .free
                     .map(|mark| Span::at(source, mark.line, mark.column)),
             }),
             _ => Err(LoadError {

@@ -36,7 +36,7 @@ use nalgebra::{Isometry3, Matrix3, Rotation3, Translation3, UnitQuaternion, Vect
 use super::chain::Line;
 use super::literal::{angle, length, Literal};
 use crate::chain::compose;
-use crate::{Chain, Convention, Description, Elementary, IkMode, Joint, JointKind};
+use crate::{Chain, Convention, Description, Elementary, Free, IkMode, Joint, JointKind};
 
 /// Two axes whose directions' cross product is shorter than this are parallel.
 pub(crate) const PARALLEL: f64 = 1e-12;
@@ -138,6 +138,7 @@ impl Table {
             name: name.to_string().into(),
             convention,
             ik: IkMode::Numeric,
+            free: Free::Auto,
             joints: joints.into(),
             base: elementaries(&self.base).into(),
             tool: elementaries(&self.tool).into(),

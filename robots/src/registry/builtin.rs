@@ -2,9 +2,14 @@
 
 use dh_runtime::ik::Plan;
 use dh_runtime::nalgebra::{Isometry3, Point3};
-use dh_runtime::{check, Chain, Description, IkError, IkMode, InverseKinematics, Jacobian};
+use dh_runtime::{
+    check, Chain, Description, IkError, IkMode, InverseKinematics, Jacobian, JointCountMismatch,
+};
 
-use super::{Backends, ForwardCheck, InverseCheck, Robot, RobotError, Velocity, WRIST_SINGULARITY};
+use super::{
+    Backends, ForwardCheck, InverseCheck, Redundancy, Robot, RobotError, Velocity,
+    WRIST_SINGULARITY,
+};
 
 /// Checks that `q` has `dof` finite values.
 pub(super) fn check_joints(q: &[f64], dof: usize) -> Result<(), RobotError> {
@@ -57,6 +62,18 @@ pub(super) struct Texts {
 /// A generated robot's position-only inverse kinematics with the wrist held (nearest to `current`).
 pub(super) type PositionNearest = fn(&Point3<f64>, &[f64; 6]) -> Result<[f64; 6], IkError>;
 
+/// A generated 7-joint robot's `inverse_at`, its solutions as vectors.
+pub(super) type InverseAt = fn(&Isometry3<f64>, f64) -> Result<Vec<Vec<f64>>, IkError>;
+
+/// A generated 7-joint closed-form robot's free parameter and what uses it.
+pub(super) struct RedundantFns {
+    pub(super) redundancy: Redundancy,
+    /// `RedundantInverseKinematics::inverse_at`.
+    pub(super) at: InverseAt,
+    /// `check::inverse_redundant` on the robot.
+    pub(super) check: fn(&Chain, usize, u64) -> Result<InverseCheck, JointCountMismatch>,
+}
+
 /// An `N`-joint robot `K` with inverse kinematics, adapted to [`Robot`].
 pub(super) struct Builtin<const N: usize, K> {
     pub(super) name: &'static str,
@@ -67,6 +84,8 @@ pub(super) struct Builtin<const N: usize, K> {
     pub(super) most_solutions: usize,
     /// `InversePositionKinematics::inverse_position_nearest` of a closed-form robot.
     pub(super) position_nearest: Option<PositionNearest>,
+    /// The free parameter of a 7-joint closed form.
+    pub(super) redundant: Option<RedundantFns>,
     pub(super) texts: Texts,
 }
 
@@ -178,7 +197,25 @@ impl<const N: usize, K: InverseKinematics<N> + Jacobian<N> + Send + Sync> Robot 
             .map_err(RobotError::from)
     }
 
+    fn redundancy(&self) -> Option<Redundancy> {
+        self.redundant.as_ref().map(|r| r.redundancy)
+    }
+
+    fn inverse_at(&self, pose: &Isometry3<f64>, free: f64) -> Result<Vec<Vec<f64>>, RobotError> {
+        match &self.redundant {
+            Some(redundant) => Ok((redundant.at)(pose, free)?),
+            None => Err(RobotError::Ik(IkError::NotSupported {
+                reason: "a free parameter belongs to a 7-joint arm with closed-form inverse \
+                         kinematics"
+                    .into(),
+            })),
+        }
+    }
+
     fn check_inverse(&self, samples: usize, seed: u64) -> Result<InverseCheck, RobotError> {
+        if let Some(redundant) = &self.redundant {
+            return (redundant.check)(&self.chain, samples, seed).map_err(RobotError::from);
+        }
         let keep = |q: &[f64; N]| N != 6 || q[4].sin().abs() >= WRIST_SINGULARITY;
         check::inverse::<N, _>(&self.kinematics, &self.chain, samples, seed, keep)
             .map_err(RobotError::from)

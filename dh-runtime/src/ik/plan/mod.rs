@@ -28,6 +28,7 @@
 
 mod families;
 mod position_only;
+mod redundant;
 mod sink;
 mod steps;
 
@@ -48,6 +49,10 @@ use nalgebra::{Isometry3, Matrix3, Vector3};
 
 pub use families::{Branch, BranchSide, Family, Parallel, Spherical};
 pub use position_only::most_position_solutions;
+pub use redundant::{
+    Held, Redundant, Verify7, BRANCH_MISSING, FOLD_NEIGHBOUR, LIMIT_MARGIN, NEAREST_OFFSETS,
+    NEAREST_SCAN, NEAREST_STEPS, RUNNER_UP,
+};
 pub use sink::{
     Mode, LIMIT_SNAP, SNAPPED_TOLERANCE, VERIFY_ANGLE_TOLERANCE, VERIFY_POSITION_TOLERANCE,
 };
@@ -114,6 +119,36 @@ impl Plan {
         crate::pose::validate(pose)?;
         let rotation = pose.rotation.to_rotation_matrix().into_inner();
         let translation = pose.translation.vector;
+        self.solve_matrix_into(
+            &rotation,
+            &translation,
+            (rotation, translation),
+            seed,
+            mode,
+            out,
+            verify,
+            name,
+        )
+    }
+
+    /// [`solve_into`](Self::solve_into) for a pose given as a rotation matrix and a translation
+    /// (already validated), every solution verified by `verify` against `checked` instead: a
+    /// redundant arm solves its 6-joint chain for a pose moved by the held joint and verifies
+    /// the whole arm against the requested pose.
+    #[inline(always)]
+    #[allow(clippy::too_many_arguments)]
+    pub fn solve_matrix_into<const C: usize>(
+        &self,
+        rotation: &Matrix3<f64>,
+        translation: &Vector3<f64>,
+        checked: (Matrix3<f64>, Vector3<f64>),
+        seed: &[f64; 6],
+        mode: Mode,
+        out: &mut Solutions<6, C>,
+        verify: impl Verify,
+        name: impl Fn(usize) -> Cow<'static, str>,
+    ) -> Result<(), IkError> {
+        let (rotation, translation) = (*rotation, *translation);
         // A joint left free by a singularity keeps its seed value: one within its limits.
         let seed = self.within_limits(seed);
         // The steps solve the chain they were built on: for a reversed plan the inverse pose.
@@ -129,8 +164,8 @@ impl Plan {
             reversed: self.reversed,
             limits: &self.limits,
             prismatic: &self.prismatic,
-            rotation,
-            translation,
+            rotation: checked.0,
+            translation: checked.1,
             out,
             verify,
             failures: Default::default(),

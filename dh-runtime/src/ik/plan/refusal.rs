@@ -1,6 +1,7 @@
 //! [`NotClosedForm`]: why an arm has no closed-form plan, with the joints involved, so that the
 //! macro can point at their rows of the YAML file.
 
+use alloc::boxed::Box;
 use alloc::format;
 use alloc::string::String;
 use alloc::vec::Vec;
@@ -91,6 +92,11 @@ fn list(joints: &[usize]) -> String {
     }
 }
 
+/// "1 or 7".
+fn or_list(joints: &[usize]) -> String {
+    list(joints).replace(" and ", " or ")
+}
+
 /// A length for a message: micrometre resolution, no trailing zeros (`0.09465 m`).
 pub(super) fn metres(x: f64) -> String {
     let text = format!("{x:.6}");
@@ -171,6 +177,33 @@ pub enum NotClosedForm {
         /// The three-parallel-axes family's mismatch.
         parallel: Mismatch,
     },
+    /// `free:` names a middle joint of a 7-joint arm: the 6-joint chain left would change its
+    /// geometry with the held value.
+    FreeJointInMiddle {
+        /// The joint named (1-based).
+        joint: usize,
+        /// The joints that work (1-based: 1 and/or 7).
+        works: Vec<usize>,
+    },
+    /// The joint to hold is prismatic (the free parameter is a revolute joint's angle).
+    FreeJointPrismatic {
+        /// The joint (1-based).
+        joint: usize,
+    },
+    /// Holding this joint of a 7-joint arm leaves a 6-joint chain in no family.
+    HeldChain {
+        /// The held joint (1-based).
+        joint: usize,
+        /// Why the chain left has no plan.
+        reason: Box<NotClosedForm>,
+    },
+    /// Without `free:`, neither holding the last joint nor the first leaves a closed form.
+    NoFreeJoint {
+        /// Why holding the last joint does not.
+        last: Box<NotClosedForm>,
+        /// Why holding the first joint does not.
+        first: Box<NotClosedForm>,
+    },
     /// The joint limits allow more solutions per pose than the solver holds.
     TooManySolutions {
         /// The bound the limits give.
@@ -200,6 +233,14 @@ impl NotClosedForm {
                 joints
             }
             NotClosedForm::TooManySolutions { joints, .. } => joints.clone(),
+            NotClosedForm::FreeJointInMiddle { joint, .. }
+            | NotClosedForm::FreeJointPrismatic { joint } => alloc::vec![*joint],
+            NotClosedForm::HeldChain { joint, reason } => {
+                let mut joints = alloc::vec![*joint];
+                joints.extend(reason.joints().into_iter().filter(|j| j != joint));
+                joints
+            }
+            NotClosedForm::NoFreeJoint { last, .. } => last.joints(),
         }
     }
 
@@ -209,6 +250,18 @@ impl NotClosedForm {
             NotClosedForm::TooManySolutions { .. } => format!(
                 "narrow the limits of the joints that turn more than once, or {HOW_TO_PROCEED}"
             ),
+            NotClosedForm::FreeJointInMiddle { works, .. } if !works.is_empty() => format!(
+                "write `free:` with the name of joint {} (or leave `free:` out and the compiler \
+                 picks), or {HOW_TO_PROCEED}",
+                or_list(works)
+            ),
+            NotClosedForm::FreeJointInMiddle { .. } | NotClosedForm::NoFreeJoint { .. } => {
+                format!(
+                    "{HOW_TO_PROCEED}; the closed form of a 7-joint arm holds its first or last \
+                     joint and solves the other six, which must fall into a family: {FAMILIES}"
+                )
+            }
+            NotClosedForm::HeldChain { reason, .. } => reason.help(),
             _ => format!("{HOW_TO_PROCEED}; the closed form solves {FAMILIES}"),
         }
     }
@@ -219,8 +272,39 @@ impl fmt::Display for NotClosedForm {
         match self {
             NotClosedForm::NotSixJoints { found } => write!(
                 f,
-                "no closed-form inverse kinematics: the arm has {found} joints, not 6"
+                "no closed-form inverse kinematics: the arm has {found} joints, not 6 (or 7, with \
+                 a free joint)"
             ),
+            NotClosedForm::FreeJointInMiddle { joint, works } => {
+                write!(
+                    f,
+                    "no closed-form inverse kinematics with joint {joint} free: holding a middle \
+                     joint of a 7-joint arm leaves a 6-joint chain whose geometry changes with the \
+                     held value; "
+                )?;
+                if works.is_empty() {
+                    write!(f, "holding joint 1 or joint 7 leaves no closed form either")
+                } else {
+                    write!(f, "joint {} works", or_list(works))
+                }
+            }
+            NotClosedForm::FreeJointPrismatic { joint } => write!(
+                f,
+                "no closed-form inverse kinematics with joint {joint} free: it is prismatic, and \
+                 the free parameter is a revolute joint's angle"
+            ),
+            NotClosedForm::HeldChain { joint, reason } => {
+                let reason = reason.to_string();
+                let reason = reason
+                    .strip_prefix("no closed-form inverse kinematics: ")
+                    .unwrap_or(&reason);
+                write!(
+                    f,
+                    "no closed-form inverse kinematics with joint {joint} free: the other six \
+                     joints have none: {reason}"
+                )
+            }
+            NotClosedForm::NoFreeJoint { last, first } => write!(f, "{last}; {first}"),
             NotClosedForm::NoFamily {
                 spherical,
                 parallel,

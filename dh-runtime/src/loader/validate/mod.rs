@@ -12,12 +12,12 @@ use super::expr::{self, Affine, Variable};
 use super::suggest::closest;
 use super::yaml::{quoted, Entry, Mark, Node, Scalar};
 use super::Diagnostic;
-use crate::{Convention, Description, IkMode, JointKind};
+use crate::{Convention, Description, Free, IkMode, Joint, JointKind};
 
 /// The most joints a description may have.
 pub const MAX_JOINTS: usize = 64;
 
-const TOP_KEYS: [&str; 6] = ["name", "convention", "ik", "joints", "base", "tool"];
+const TOP_KEYS: [&str; 7] = ["name", "convention", "ik", "free", "joints", "base", "tool"];
 const JOINT_KEYS: [&str; 8] = [
     "alpha", "a", "d", "theta", "name", "type", "limits", "velocity",
 ];
@@ -141,6 +141,8 @@ pub(crate) struct Validator {
     pub rows: Vec<Mark>,
     /// Where the `ik` value is written, if it is.
     pub ik: Option<Mark>,
+    /// Where the `free` value is written, if it is.
+    pub free: Option<Mark>,
     /// How many values were rejected for holding a joint variable, so that a row whose variable
     /// is in the wrong field is not also told that it has none.
     misplaced_variables: usize,
@@ -183,7 +185,7 @@ impl Validator {
             return None;
         };
         let fields = self.fields(entries, "", TOP_KEYS);
-        let [name, convention, ik, joints, base, tool] = fields.found;
+        let [name, convention, ik, free, joints, base, tool] = fields.found;
         let required = [("name", name), ("joints", joints)];
         let name = self.required(root, "", &required, &fields.suggested);
         let name = name.and_then(|entry| self.text(&entry.value, "name"));
@@ -214,6 +216,13 @@ impl Validator {
             None => Some(IkMode::default()),
         };
         let joints = joints.and_then(|entry| self.joints(&entry.value));
+        self.free = free.map(|entry| entry.value.mark());
+        let free = match (free, &joints) {
+            (None, _) => Some(Free::Auto),
+            (Some(entry), Some(joints)) => self.free(&entry.value, joints),
+            // The joints' own problems are reported.
+            (Some(_), None) => None,
+        };
         let base = base.map_or(Some(Vec::new()), |entry| {
             self.transforms(&entry.value, "base")
         });
@@ -227,10 +236,37 @@ impl Validator {
             name: Cow::Owned(name?),
             convention: convention?,
             ik: ik?,
+            free: free?,
             joints: Cow::Owned(joints?),
             base: Cow::Owned(base?),
             tool: Cow::Owned(tool?),
         })
+    }
+
+    /// The `free:` value: the name of one of the joints, on a 7-joint arm.
+    fn free(&mut self, node: &Node, joints: &[Joint]) -> Option<Free> {
+        let options: Vec<(&str, Free)> = joints
+            .iter()
+            .enumerate()
+            .map(|(i, joint)| (&*joint.name, Free::Joint(i)))
+            .collect();
+        let free = self.choice(node, "free", "joint name", &options)?;
+        if joints.len() != 7 {
+            self.push(
+                located(
+                    node,
+                    "free",
+                    format!(
+                        "`free:` names the joint a 7-joint arm's closed form leaves free; this arm \
+                         has {} joints",
+                        joints.len()
+                    ),
+                )
+                .with_label("only a 7-joint arm has a free parameter"),
+            );
+            return None;
+        }
+        Some(free)
     }
 
     /// Splits a mapping's entries by the allowed keys, reporting unknown, duplicated and

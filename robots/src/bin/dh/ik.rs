@@ -44,12 +44,14 @@ impl PoseRequest {
 }
 
 /// Which solutions to list.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[derive(Debug, Clone, Copy, PartialEq)]
 pub enum Which {
     /// Every solution within the limits, 2π-equivalents included.
     Every,
     /// One per configuration branch, each joint nearest 0 within its limits.
     Branches,
+    /// Every solution with a redundant arm's free parameter at this value (in the angle unit).
+    At(f64),
 }
 
 /// One solution with what is printed about it.
@@ -81,9 +83,15 @@ pub fn run(
     json: bool,
 ) -> Result<ExitCode, CliError> {
     let pose = request.pose(unit)?;
+    // The free parameter the solutions are at, for a redundant arm.
+    let free = robot.redundancy().map(|r| match which {
+        Which::At(value) => (r.joint, unit.to_radians(value)),
+        _ => (r.joint, r.reference),
+    });
     let solutions = match which {
         Which::Every => robot.inverse(&pose)?,
         Which::Branches => robot.inverse_branches(&pose)?,
+        Which::At(value) => robot.inverse_at(&pose, unit.to_radians(value))?,
     };
     let rows = solutions
         .into_iter()
@@ -99,14 +107,20 @@ pub fn run(
         None => None,
     };
     if json {
-        print_json(robot, &rows, nearest.as_ref());
+        print_json(robot, &rows, nearest.as_ref(), free);
     } else {
-        print_table(robot, &rows, nearest.as_ref(), unit);
+        print_table(robot, &rows, nearest.as_ref(), unit, free);
     }
     Ok(ExitCode::SUCCESS)
 }
 
-fn print_table(robot: &dyn Robot, rows: &[Row], nearest: Option<&Row>, unit: AngleUnit) {
+fn print_table(
+    robot: &dyn Robot,
+    rows: &[Row],
+    nearest: Option<&Row>,
+    unit: AngleUnit,
+    free: Option<(usize, f64)>,
+) {
     outln!(
         "{} ({}): {} solution{} within the joint limits (joint values in {})",
         robot.description().name,
@@ -121,6 +135,21 @@ fn print_table(robot: &dyn Robot, rows: &[Row], nearest: Option<&Row>, unit: Ang
     }
     if let Some(plan) = robot.plan() {
         outln!("closed form: {}", plan.family_name());
+    }
+    if let Some((joint, value)) = free {
+        let shown = unit.in_unit(value);
+        outln!(
+            "free parameter: joint {} (`{}`) at {} {}{}",
+            joint + 1,
+            robot.joint_names()[joint],
+            output::clean(shown),
+            unit.label(),
+            if nearest.is_some() {
+                " (--nearest searches the whole family)"
+            } else {
+                ""
+            }
+        );
     }
     let mut header = format!("{:>3}", "#");
     for name in robot.joint_names() {
@@ -176,10 +205,11 @@ fn row_json(r: &Row) -> Value {
     })
 }
 
-fn print_json(robot: &dyn Robot, rows: &[Row], nearest: Option<&Row>) {
+fn print_json(robot: &dyn Robot, rows: &[Row], nearest: Option<&Row>, free: Option<(usize, f64)>) {
     output::print_json(&json!({
         "robot": robot.name(),
         "ik": robot.backends().inverse,
+        "free": free.map(|(joint, value)| json!({ "joint": joint + 1, "value": value })),
         "solutions": rows.iter().map(row_json).collect::<Vec<_>>(),
         "nearest": nearest.map(row_json),
     }));

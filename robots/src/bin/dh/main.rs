@@ -133,6 +133,15 @@ enum Command {
         /// of every 2π-equivalent.
         #[arg(long)]
         branches: bool,
+        /// For a 7-joint closed-form robot: the solutions with the free parameter (the held
+        /// joint's value, `dh show` names the joint) at this value instead of its reference.
+        #[arg(
+            long,
+            allow_negative_numbers = true,
+            value_name = "VALUE",
+            conflicts_with = "branches"
+        )]
+        free: Option<f64>,
         /// Print JSON instead of text.
         #[arg(long)]
         json: bool,
@@ -260,6 +269,7 @@ fn run(command: Command) -> Result<ExitCode, CliError> {
             nearest,
             deg,
             branches,
+            free,
             json,
         } => {
             let request = match (pose, rpy) {
@@ -272,6 +282,10 @@ fn run(command: Command) -> Result<ExitCode, CliError> {
                 ik::Which::Branches
             } else {
                 ik::Which::Every
+            };
+            let which = match free {
+                Some(value) => ik::Which::At(value),
+                None => which,
             };
             ik::run(
                 robot.as_ref(),

@@ -25,11 +25,27 @@ pub enum Format {
     Rust,
 }
 
+/// For a 7-joint closed-form robot: which joint its inverse kinematics holds at the free parameter.
+fn free_parameter(robot: &dyn Robot) -> Option<String> {
+    let redundancy = robot.redundancy()?;
+    let (lower, upper) = redundancy.range;
+    Some(format!(
+        "Closed-form IK with joint {} (`{}`) free: `inverse_at(pose, value)` solves the other six \
+         joints at any value in [{lower:.4}, {upper:.4}] rad; `inverse` uses {} rad",
+        redundancy.joint + 1,
+        robot.joint_names()[redundancy.joint],
+        redundancy.reference
+    ))
+}
+
 /// Prints `robot` in `format`.
 pub fn run(robot: &dyn Robot, format: Format) -> Result<ExitCode, CliError> {
     match (format, robot.symbolic_text()) {
         (Format::Text, Some(symbolic)) => {
             out!("{}", text_table(robot.description()));
+            if let Some(line) = free_parameter(robot) {
+                outln!("{line}");
+            }
             outln!("\n{}", symbolic.trim_end());
             if let Some((jacobian, _)) = robot.symbolic_jacobian() {
                 outln!("\n{}", jacobian.trim_end());
@@ -37,6 +53,9 @@ pub fn run(robot: &dyn Robot, format: Format) -> Result<ExitCode, CliError> {
         }
         (Format::Markdown, Some(symbolic)) => {
             out!("{}", markdown_table(robot.description()));
+            if let Some(line) = free_parameter(robot) {
+                outln!("\n{line}");
+            }
             outln!("\n```text\n{}\n```", symbolic.trim_end());
             if let Some((jacobian, _)) = robot.symbolic_jacobian() {
                 outln!("\n```text\n{}\n```", jacobian.trim_end());

@@ -1,0 +1,592 @@
+//! [`Redundant`]: the closed-form inverse kinematics of a 7-joint arm with one joint held at a
+//! free parameter.
+//!
+//! Holding the first or the last joint of a 7-joint arm leaves a 6-joint chain whose geometry does
+//! not depend on the held value: only the base (first joint held) or the tool (last joint held)
+//! moves with it, and that motion is composed with the pose at run time. For the last joint at
+//! value v, forward kinematics is `FK6(q1..q6) · X(v)` with `X(v) = M⁻¹ e^{ξ7 v} M` a rotation about
+//! joint 7's axis in tool coordinates, so the chain 1..6 (its plan built once, at compile time)
+//! solves `pose · X(−v)`; for the first joint, `e^{−ξ1 v} · pose`. A held middle joint would change
+//! the 6-joint geometry with its value, so it is refused when the plan is built.
+//!
+//! The one-parameter family of solutions of a pose is indexed by the held joint's value:
+//! [`Redundant::solve_at_into`] gives every solution at one value, [`Redundant::nearest`] the
+//! closest solution to a configuration over the whole family (a 1D search over the value).
+
+use alloc::borrow::Cow;
+
+use nalgebra::{Isometry3, Matrix3, Matrix6, SMatrix, Vector3, Vector6};
+
+use super::{Mode, Plan};
+use crate::{trig, IkError, Limits, Solutions};
+
+/// Which end of the arm is held.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Held {
+    /// Joint 1: the 6-joint chain is joints 2–7 and the held joint moves its base.
+    First,
+    /// Joint 7: the 6-joint chain is joints 1–6 and the held joint moves its tool.
+    Last,
+}
+
+/// The plan of a 7-joint arm with one end joint held (see the module docs).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Redundant {
+    /// The plan of the six other joints (their limits in their own order).
+    pub plan: Plan,
+    /// Which joint is held.
+    pub held: Held,
+    /// The held joint's unit axis: in tool coordinates at q = 0 (`M⁻¹`) for the last joint, in
+    /// the base frame for the first.
+    pub axis: [f64; 3],
+    /// A point on that axis, in the same coordinates.
+    pub point: [f64; 3],
+    /// The held joint's limits.
+    pub limits: Option<Limits>,
+    /// The value of the held joint that `inverse` uses: 0 if the limits allow it, else the
+    /// middle of the range.
+    pub reference: f64,
+}
+
+/// A verification function of the whole arm: the tool pose (rotation matrix, translation) from
+/// each joint's `(sin, cos)` and its value, in the description's order.
+pub trait Verify7: Fn(&[(f64, f64); 7], &[f64; 7]) -> (Matrix3<f64>, Vector3<f64>) {}
+impl<F: Fn(&[(f64, f64); 7], &[f64; 7]) -> (Matrix3<f64>, Vector3<f64>)> Verify7 for F {}
+
+/// How many times [`Redundant::nearest`] steps the parameter at most.
+pub const NEAREST_STEPS: usize = 40;
+/// When the solution nearest the seed at the seed's own parameter value is farther than this from
+/// it (largest joint difference, radians), [`Redundant::nearest`] also tries the values
+/// [`NEAREST_OFFSETS`] away.
+pub const BRANCH_MISSING: f64 = 0.2;
+/// The offsets of the parameter tried when the seed's branch is missing at its own value.
+pub const NEAREST_OFFSETS: [f64; 24] = [
+    0.0005, 0.001, 0.002, 0.0035, 0.005, 0.01, 0.015, 0.02, 0.025, 0.03, 0.035, 0.04, 0.045, 0.05,
+    0.055, 0.06, 0.08, 0.1, 0.15, 0.2, 0.3, 0.45, 0.65, 0.9,
+];
+/// How near the seed (largest joint difference, radians) the second-nearest solution at the
+/// start value must be for [`Redundant::nearest`] to search from it too.
+pub const RUNNER_UP: f64 = 0.5;
+/// How far apart (largest joint difference, radians) two solutions at one parameter value may be
+/// for [`Redundant::nearest`] to try the other's branch too (two branches meeting at a fold).
+pub const FOLD_NEIGHBOUR: f64 = 0.1;
+/// How close (radians) [`Redundant::nearest`] aims at a joint limit the family runs into: its
+/// first-order steps stop this far inside, so that the exact solution lands within the limits.
+pub const LIMIT_MARGIN: f64 = 1e-12;
+/// The parameter values [`Redundant::nearest`] tries over the held joint's range when neither the
+/// seed's own value nor the values [`NEAREST_OFFSETS`] away have a solution.
+pub const NEAREST_SCAN: usize = 64;
+
+impl Redundant {
+    /// The held joint's index (0-based, of the seven).
+    #[inline(always)]
+    pub const fn held_index(&self) -> usize {
+        match self.held {
+            Held::First => 0,
+            Held::Last => 6,
+        }
+    }
+
+    /// The index (of the seven) of the 6-joint chain's joint `j`.
+    #[inline(always)]
+    const fn joint(&self, j: usize) -> usize {
+        match self.held {
+            Held::First => j + 1,
+            Held::Last => j,
+        }
+    }
+
+    /// The range of the free parameter: the held joint's limits, or (−π, π] for a joint without.
+    pub fn range(&self) -> (f64, f64) {
+        self.limits
+            .map_or((-core::f64::consts::PI, core::f64::consts::PI), |l| {
+                (l.lower, l.upper)
+            })
+    }
+
+    /// The free parameter of the configuration `q`: the held joint's value.
+    #[inline(always)]
+    pub fn free_of(&self, q: &[f64; 7]) -> f64 {
+        q[self.held_index()]
+    }
+
+    /// Every solution of `pose` (or one per branch, by `mode`) with the held joint at `free` into
+    /// `out` (which must be empty), each verified by `verify` on the whole arm; `seed` supplies the
+    /// joints kept at singularities and `name` the joint names of errors (0-based, of the seven).
+    ///
+    /// Errors: as [`Plan::solve_into`], with the joints numbered as in the 7-joint description,
+    /// and [`IkError::OutsideLimits`] naming the held joint when `free` lies outside its limits.
+    #[inline(always)]
+    #[allow(clippy::too_many_arguments)]
+    pub fn solve_at_into<const C: usize>(
+        &self,
+        pose: &Isometry3<f64>,
+        free: f64,
+        seed: &[f64; 7],
+        mode: Mode,
+        out: &mut Solutions<7, C>,
+        verify: impl Verify7,
+        name: impl Fn(usize) -> Cow<'static, str>,
+    ) -> Result<(), IkError> {
+        crate::pose::validate(pose)?;
+        let held = self.held_index();
+        if !free.is_finite() {
+            return Err(IkError::InvalidJoints {
+                reason: Cow::Borrowed("the free parameter is not finite"),
+            });
+        }
+        if let Some(limits) = self.limits {
+            if !limits.contains(free, 0.0) {
+                return Err(IkError::OutsideLimits {
+                    joint: held + 1,
+                    name: name(held),
+                    value: free,
+                    lower: limits.lower,
+                    upper: limits.upper,
+                });
+            }
+        }
+        let rotation = pose.rotation.to_rotation_matrix().into_inner();
+        let translation = pose.translation.vector;
+        let held_sin_cos = trig::sin_cos(free);
+        // X(−v): the held joint's motion undone.
+        let (undo_rotation, undo_translation) = self.motion(held_sin_cos.0, held_sin_cos.1, -1.0);
+        let (chain_rotation, chain_translation) = match self.held {
+            Held::Last => (
+                rotation * undo_rotation,
+                rotation * undo_translation + translation,
+            ),
+            Held::First => (
+                undo_rotation * rotation,
+                undo_rotation * translation + undo_translation,
+            ),
+        };
+        let chain_seed: [f64; 6] = core::array::from_fn(|j| seed[self.joint(j)]);
+        let insert = |six: &[f64; 6], value: f64| -> [f64; 7] {
+            match self.held {
+                Held::First => [value, six[0], six[1], six[2], six[3], six[4], six[5]],
+                Held::Last => [six[0], six[1], six[2], six[3], six[4], six[5], value],
+            }
+        };
+        let insert_sin_cos = |six: &[(f64, f64); 6]| -> [(f64, f64); 7] {
+            match self.held {
+                Held::First => [held_sin_cos, six[0], six[1], six[2], six[3], six[4], six[5]],
+                Held::Last => [six[0], six[1], six[2], six[3], six[4], six[5], held_sin_cos],
+            }
+        };
+        let mut six = Solutions::<6, C>::new();
+        let solved = self.plan.solve_matrix_into(
+            &chain_rotation,
+            &chain_translation,
+            (rotation, translation),
+            &chain_seed,
+            mode,
+            &mut six,
+            |sin_cos: &[(f64, f64); 6], q: &[f64; 6]| {
+                verify(&insert_sin_cos(sin_cos), &insert(q, free))
+            },
+            |j| name(self.joint(j)),
+        );
+        if let Err(mut error) = solved {
+            if let IkError::OutsideLimits { joint, .. } = &mut error {
+                *joint = self.joint(*joint - 1) + 1;
+            }
+            return Err(error);
+        }
+        for q in six.iter() {
+            out.push(insert(q, free));
+        }
+        Ok(())
+    }
+
+    /// The held joint's motion by the angle whose (sin, cos) are `(s, c)` times `sign` (±1):
+    /// rotation `R` about the held axis and translation `p − R p`.
+    #[inline(always)]
+    fn motion(&self, s: f64, c: f64, sign: f64) -> (Matrix3<f64>, Vector3<f64>) {
+        let [x, y, z] = self.axis;
+        let s = sign * s;
+        let t = 1.0 - c;
+        let rotation = Matrix3::new(
+            c + t * x * x,
+            t * x * y - s * z,
+            t * x * z + s * y,
+            t * x * y + s * z,
+            c + t * y * y,
+            t * y * z - s * x,
+            t * x * z - s * y,
+            t * y * z + s * x,
+            c + t * z * z,
+        );
+        let point = Vector3::new(self.point[0], self.point[1], self.point[2]);
+        (rotation, point - rotation * point)
+    }
+
+    /// A solution of `pose` close to `current` over the whole one-parameter family (squared joint
+    /// distance, every joint weighted 1): a local search over the held joint's value, seeded at
+    /// `free_of(current)` moved into its limits. `solve` gives every solution at a value (exact,
+    /// verified); the search starts from the nearest of them (and the runner-up within
+    /// [`RUNNER_UP`]), steps the value by Gauss–Newton and then Newton with a secant derivative
+    /// on the distance along the self-motion, whose tangent comes from `jacobian` (the base-frame
+    /// Jacobian), stops short of the limits the family runs into ([`LIMIT_MARGIN`]), keeps a step
+    /// only when the nearest solution at the new value is not farther (else halves it, up to three
+    /// times), and at the end tries the branch that meets the found one at a fold
+    /// ([`FOLD_NEIGHBOUR`]). When the seed's branch is missing at its value (outside the limits
+    /// there) the values [`NEAREST_OFFSETS`] away are tried, and when nothing has a solution there
+    /// [`NEAREST_SCAN`] values over the range.
+    ///
+    /// Being local, it can stop at a farther point where the family folds back in the parameter
+    /// or two branches come close (near singularities of the six joints): the tests measure how
+    /// often the numeric solver from the same seed lands closer (about 0.5 % of random seeds).
+    ///
+    /// Errors: a non-finite `current` is [`IkError::InvalidJoints`]; when no value tried has a
+    /// solution, the error `solve` gave at the seed's value (which names the blocking joint).
+    pub fn nearest<const C: usize>(
+        &self,
+        current: &[f64; 7],
+        mut solve: impl FnMut(f64, &mut Solutions<7, C>) -> Result<(), IkError>,
+        jacobian: impl Fn(&[f64; 7]) -> SMatrix<f64, 6, 7>,
+    ) -> Result<[f64; 7], IkError> {
+        if !current.iter().all(|x| x.is_finite()) {
+            return Err(IkError::InvalidJoints {
+                reason: Cow::Borrowed("`current` has a non-finite value"),
+            });
+        }
+        let (lower, upper) = self.range();
+        let mut set = Solutions::<7, C>::new();
+        // The solution at `v` nearest `target`.
+        let mut closest_to = |v: f64, target: &[f64; 7], set: &mut Solutions<7, C>| {
+            set.clear();
+            solve(v, set)?;
+            // `solve` returns an error rather than no solution.
+            set.nearest(target, &[1.0; 7])
+                .ok_or(IkError::Unreachable { distance: 0.0 })
+        };
+        let start = self.free_of(current).clamp(lower, upper);
+        let mut best = match closest_to(start, current, &mut set) {
+            Ok(q) => (squared_distance(&q, current), q),
+            Err(error) => {
+                let mut found: Option<(f64, [f64; 7])> = None;
+                let around = NEAREST_OFFSETS.iter().flat_map(|o| [start + o, start - o]);
+                let over = (0..NEAREST_SCAN)
+                    .map(|k| lower + (upper - lower) * (k as f64 + 0.5) / NEAREST_SCAN as f64);
+                for v in around.chain(over) {
+                    if v < lower || v > upper {
+                        continue;
+                    }
+                    if let Ok(q) = closest_to(v, current, &mut set) {
+                        let d = squared_distance(&q, current);
+                        if found.is_none_or(|(best, _)| d < best) {
+                            found = Some((d, q));
+                        }
+                    }
+                }
+                match found {
+                    Some(found) => found,
+                    None => return Err(error),
+                }
+            }
+        };
+        if max_difference(&best.1, current) > BRANCH_MISSING {
+            // The seed's own branch is not at its value (outside the limits there): look for it
+            // at values around it.
+            for offset in NEAREST_OFFSETS {
+                for v in [start + offset, start - offset] {
+                    if v < lower || v > upper {
+                        continue;
+                    }
+                    if let Ok(q) = closest_to(v, current, &mut set) {
+                        let d = squared_distance(&q, current);
+                        if d < best.0 {
+                            best = (d, q);
+                        }
+                    }
+                }
+            }
+        }
+        // The runner-up at the start value too (near the elbow's or the wrist's singularity two
+        // branches are close there and either may lead to the closest point).
+        let mut runner_up: Option<(f64, [f64; 7])> = None;
+        if closest_to(best.1[self.held_index()], current, &mut set).is_ok() {
+            for q in set.iter() {
+                let d = squared_distance(q, current);
+                if max_difference(q, &best.1) > 1e-9
+                    && max_difference(q, current) <= RUNNER_UP
+                    && runner_up.is_none_or(|(r, _)| d < r)
+                {
+                    runner_up = Some((d, *q));
+                }
+            }
+        }
+        best = self.descend(best, current, &mut closest_to, &jacobian, &mut set);
+        if let Some(start) = runner_up {
+            let other = self.descend(start, current, &mut closest_to, &jacobian, &mut set);
+            if other.0 < best.0 {
+                best = other;
+            }
+        }
+        // Where the family turns back in the parameter (a fold: two branches meet), the closest
+        // point may lie past the fold, on the neighbouring branch at the same value.
+        if closest_to(best.1[self.held_index()], &best.1, &mut set).is_ok() {
+            let mut neighbours = [[0.0; 7]; 2];
+            let mut count = 0;
+            for q in set.iter() {
+                let apart = max_difference(q, &best.1);
+                if apart > 1e-9 && apart <= FOLD_NEIGHBOUR && count < neighbours.len() {
+                    neighbours[count] = *q;
+                    count += 1;
+                }
+            }
+            for q in &neighbours[..count] {
+                let other = self.descend(
+                    (squared_distance(q, current), *q),
+                    current,
+                    &mut closest_to,
+                    &jacobian,
+                    &mut set,
+                );
+                if other.0 < best.0 {
+                    best = other;
+                }
+            }
+        }
+        Ok(best.1)
+    }
+
+    /// The local search of [`nearest`](Self::nearest) from `best` (squared distance to `current`
+    /// and the solution): steps of the held joint's value along the tracked branch.
+    fn descend<const C: usize>(
+        &self,
+        mut best: (f64, [f64; 7]),
+        current: &[f64; 7],
+        closest_to: &mut impl FnMut(f64, &[f64; 7], &mut Solutions<7, C>) -> Result<[f64; 7], IkError>,
+        jacobian: &impl Fn(&[f64; 7]) -> SMatrix<f64, 6, 7>,
+        set: &mut Solutions<7, C>,
+    ) -> (f64, [f64; 7]) {
+        let (lower, upper) = self.range();
+        let held = self.held_index();
+        // The last accepted value and the distance's half-derivative there, for the secant.
+        let mut previous: Option<(f64, f64)> = None;
+        for _ in 0..NEAREST_STEPS {
+            let q = best.1;
+            let Some(tangent) = self.tangent(&jacobian(&q)) else {
+                break;
+            };
+            // g = ½ d/dv |q(v) − current|² = t · (q − current).
+            let slope: f64 = (0..7).map(|j| tangent[j] * (q[j] - current[j])).sum();
+            let gauss_newton = -slope / tangent.norm_squared();
+            // Newton on g with its derivative from the last two values (superlinear), where
+            // that derivative is positive (a minimum); else Gauss–Newton.
+            let mut step = match previous {
+                Some((v0, g0)) if q[held] != v0 => {
+                    let curvature = (slope - g0) / (q[held] - v0);
+                    if curvature > 0.0 {
+                        -slope / curvature
+                    } else {
+                        gauss_newton
+                    }
+                }
+                _ => gauss_newton,
+            };
+            previous = Some((q[held], slope));
+            // Not past a limit of the tracked branch (to first order): the closest point of a
+            // family that leaves the limits is where it meets them.
+            step = self.within_limits(&q, &tangent, step);
+            let mut improved = false;
+            for _ in 0..4 {
+                let v = (q[held] + step).clamp(lower, upper);
+                let taken = v - q[held];
+                if taken.abs() < 1e-14 {
+                    break;
+                }
+                // The nearest at the new value over every branch (near a fold the first-order
+                // prediction of the tracked one is poor, and a nearer branch is better anyway).
+                if let Ok(candidate) = closest_to(v, current, set) {
+                    let d = squared_distance(&candidate, current);
+                    // A solution moved onto a limit by the solver reproduces the pose only to
+                    // its looser tolerance: step short of the limit instead.
+                    // Not farther, within the rounding of the distance itself (the solutions'
+                    // last bits move it by up to ~1e-11 of itself): there the steps, Newton on
+                    // the slope, decide.
+                    let rounding = 1e-8 * best.0 + 1e-24;
+                    if d < best.0 + rounding && !self.on_a_limit(&candidate) {
+                        best = (d, candidate);
+                        improved = true;
+                        break;
+                    }
+                }
+                step *= 0.5;
+            }
+            if !improved || step.abs() < 1e-13 {
+                break;
+            }
+        }
+        best
+    }
+
+    /// Whether a joint of `q` (other than the held one) is exactly at one of its limits.
+    fn on_a_limit(&self, q: &[f64; 7]) -> bool {
+        (0..6).any(|j| {
+            self.plan.limits[j]
+                .is_some_and(|l| q[self.joint(j)] == l.lower || q[self.joint(j)] == l.upper)
+        })
+    }
+
+    /// `step` along `tangent` from `q` shortened so that no joint's first-order prediction passes
+    /// within [`LIMIT_MARGIN`] of its limits (a joint already there: not shortened for it).
+    fn within_limits(&self, q: &[f64; 7], tangent: &SMatrix<f64, 7, 1>, step: f64) -> f64 {
+        let mut step = step;
+        for j in 0..7 {
+            let limits = if j == self.held_index() {
+                self.limits
+            } else {
+                self.plan.limits[match self.held {
+                    Held::First => j - 1,
+                    Held::Last => j,
+                }]
+            };
+            let Some(limits) = limits else {
+                continue;
+            };
+            let rate = tangent[j] * step;
+            let room = if rate > 0.0 {
+                limits.upper - LIMIT_MARGIN - q[j]
+            } else {
+                q[j] - limits.lower - LIMIT_MARGIN
+            };
+            if room > 0.0 && rate.abs() > room {
+                step *= room / rate.abs();
+            }
+        }
+        step
+    }
+
+    /// The tangent of the self-motion at a configuration whose Jacobian is `jacobian`: the joint
+    /// velocity with the held joint at 1 that keeps the tool still; `None` where the other six
+    /// joints are singular.
+    fn tangent(&self, jacobian: &SMatrix<f64, 6, 7>) -> Option<SMatrix<f64, 7, 1>> {
+        let held = self.held_index();
+        let six = Matrix6::from_fn(|r, c| jacobian[(r, self.joint(c))]);
+        let column: Vector6<f64> = jacobian.column(held).into_owned();
+        let rest = six.lu().solve(&(-column))?;
+        if !rest.iter().all(|x| x.is_finite()) {
+            return None;
+        }
+        let mut tangent = SMatrix::<f64, 7, 1>::zeros();
+        tangent[held] = 1.0;
+        for j in 0..6 {
+            tangent[self.joint(j)] = rest[j];
+        }
+        Some(tangent)
+    }
+}
+
+fn squared_distance(a: &[f64; 7], b: &[f64; 7]) -> f64 {
+    a.iter().zip(b).map(|(x, y)| (x - y) * (x - y)).sum()
+}
+
+fn max_difference(a: &[f64; 7], b: &[f64; 7]) -> f64 {
+    a.iter()
+        .zip(b)
+        .map(|(x, y)| (x - y).abs())
+        .fold(0.0, f64::max)
+}
+
+#[cfg(feature = "loader")]
+mod build {
+    use alloc::boxed::Box;
+    use alloc::vec::Vec;
+
+    use super::{Held, Redundant};
+    use crate::ik::plan::{Geometry, NotClosedForm, Plan};
+    use crate::{Description, Free, JointKind, Limits};
+
+    impl Redundant {
+        /// The plan of `description`, a 7-joint arm, with the joint its `free:` names held (without
+        /// `free:`, the last joint if that leaves a closed form, else the first), or why there is
+        /// none.
+        ///
+        /// ```
+        /// use dh_runtime::ik::plan::{Held, Redundant};
+        /// use dh_runtime::Description;
+        /// let path = concat!(env!("CARGO_MANIFEST_DIR"), "/../robots/iiwa14.yaml");
+        /// let plan = Redundant::build(&Description::from_file(path)?)?;
+        /// assert_eq!(plan.held, Held::Last);
+        /// # Ok::<(), Box<dyn std::error::Error>>(())
+        /// ```
+        pub fn build(description: &Description) -> Result<Redundant, NotClosedForm> {
+            Self::from_geometry(&Geometry::from_description(description), description.free)
+        }
+
+        /// The plan of a 7-joint arm's geometry with `free` held.
+        pub fn from_geometry(geometry: &Geometry, free: Free) -> Result<Redundant, NotClosedForm> {
+            if geometry.dof() != 7 {
+                return Err(NotClosedForm::NotSixJoints {
+                    found: geometry.dof(),
+                });
+            }
+            match free {
+                Free::Joint(0) => Self::held(geometry, Held::First),
+                Free::Joint(6) => Self::held(geometry, Held::Last),
+                Free::Joint(index) => Err(NotClosedForm::FreeJointInMiddle {
+                    joint: index + 1,
+                    works: Self::working(geometry),
+                }),
+                Free::Auto => Self::held(geometry, Held::Last).or_else(|last| {
+                    Self::held(geometry, Held::First).map_err(|first| NotClosedForm::NoFreeJoint {
+                        last: Box::new(last),
+                        first: Box::new(first),
+                    })
+                }),
+            }
+        }
+
+        /// The end joints (1-based) whose holding leaves a closed form.
+        fn working(geometry: &Geometry) -> Vec<usize> {
+            [(Held::First, 1), (Held::Last, 7)]
+                .into_iter()
+                .filter(|&(held, _)| Self::held(geometry, held).is_ok())
+                .map(|(_, joint)| joint)
+                .collect()
+        }
+
+        fn held(geometry: &Geometry, held: Held) -> Result<Redundant, NotClosedForm> {
+            let index = match held {
+                Held::First => 0,
+                Held::Last => 6,
+            };
+            let joint = &geometry.joints[index];
+            if joint.kind == JointKind::Prismatic {
+                return Err(NotClosedForm::FreeJointPrismatic { joint: joint.row });
+            }
+            // Held at 0: the chain's zero pose is the arm's, and its geometry that of any value.
+            let chain = geometry.lock(index, 0.0);
+            let plan = Plan::from_geometry(&chain).map_err(|reason| NotClosedForm::HeldChain {
+                joint: joint.row,
+                reason: Box::new(reason),
+            })?;
+            let (axis, point) = match held {
+                Held::First => (joint.direction, joint.point),
+                Held::Last => {
+                    let tool = geometry.zero.inverse();
+                    (
+                        tool.rotation * joint.direction,
+                        tool.transform_point(&joint.point.into()).coords,
+                    )
+                }
+            };
+            let limits = joint.limits.map(|(lower, upper)| Limits { lower, upper });
+            let reference = match limits {
+                Some(l) if !l.contains(0.0, 0.0) => 0.5 * (l.lower + l.upper),
+                _ => 0.0,
+            };
+            Ok(Redundant {
+                plan,
+                held,
+                axis: super::super::geometry::snap(axis).into(),
+                point: super::super::geometry::snap(point).into(),
+                limits,
+                reference,
+            })
+        }
+    }
+}

@@ -1,0 +1,5 @@
+#[derive(dh_macro::Kinematics)]
+#[dh(file = "ui/fail/free_middle_joint.yaml")]
+pub struct Robot;
+
+fn main() {}

@@ -1,0 +1,335 @@
+//! Closed-form inverse kinematics of the 7-joint arms (the iiwa 14 and the Panda, joint 7 held at
+//! the free parameter): `inverse_at` at a configuration's own parameter contains it, every
+//! solution reproduces the pose and respects the limits, `inverse_nearest` over the family returns
+//! the configuration from a seed off it across the family and is never farther than the numeric
+//! solver from the same seed, and sweeping the parameter gives a continuous family.
+
+use dh_runtime::nalgebra::{Isometry3, Matrix6, SMatrix};
+use dh_runtime::numeric_ik::{inverse_nearest_generated, NumericIkOptions};
+use dh_runtime::rng::SplitMix64;
+use dh_runtime::{
+    Description, ForwardKinematics, IkError, InverseKinematics, Jacobian,
+    RedundantInverseKinematics,
+};
+use robots::{Iiwa14, Panda};
+
+/// Random joint vectors per arm: the issue's 100 000 (the file runs in about 3 s with the test
+/// profile's optimisation).
+const SAMPLES: usize = 100_000;
+
+fn random_joints(description: &Description, rng: &mut SplitMix64) -> [f64; 7] {
+    std::array::from_fn(|j| {
+        let (lower, upper) = description.joints[j].sample_range();
+        rng.uniform(lower, upper)
+    })
+}
+
+fn within_limits(description: &Description, q: &[f64; 7]) -> bool {
+    description
+        .joints
+        .iter()
+        .zip(q)
+        .all(|(joint, &v)| joint.limits.is_none_or(|l| l.contains(v, 1e-12)))
+}
+
+/// How far inside its limits the joint nearest a limit is (negative: outside).
+fn limit_margin(description: &Description, q: &[f64; 7]) -> f64 {
+    description
+        .joints
+        .iter()
+        .zip(q)
+        .filter_map(|(joint, &v)| joint.limits.map(|l| (v - l.lower).min(l.upper - v)))
+        .fold(f64::INFINITY, f64::min)
+}
+
+fn max_difference(a: &[f64; 7], b: &[f64; 7]) -> f64 {
+    a.iter()
+        .zip(b)
+        .map(|(x, y)| (x - y).abs())
+        .fold(0.0, f64::max)
+}
+
+fn squared_distance(a: &[f64; 7], b: &[f64; 7]) -> f64 {
+    a.iter().zip(b).map(|(x, y)| (x - y) * (x - y)).sum()
+}
+
+fn pose_error(a: &Isometry3<f64>, b: &Isometry3<f64>) -> (f64, f64) {
+    dh_runtime::pose::pose_error(a, b)
+}
+
+/// The unit direction of the self-motion at `q` (the null space of the 6×7 Jacobian), by
+/// cofactors: nᵢ = (−1)ⁱ det(J without column i). Independent of the solver's own tangent.
+fn null_direction(jacobian: &SMatrix<f64, 6, 7>) -> SMatrix<f64, 7, 1> {
+    let mut n = SMatrix::<f64, 7, 1>::zeros();
+    for i in 0..7 {
+        let minor = Matrix6::from_fn(|r, c| jacobian[(r, if c < i { c } else { c + 1 })]);
+        let sign = if i % 2 == 0 { 1.0 } else { -1.0 };
+        n[i] = sign * minor.determinant();
+    }
+    n / n.norm()
+}
+
+/// How far a configuration is from the singularities the held-joint plan has: the six other
+/// joints' Jacobian (its smallest singular value).
+fn chain_conditioning<K: Jacobian<7>>(robot: &K, held: usize, q: &[f64; 7]) -> f64 {
+    let j = robot.jacobian(q);
+    let six = Matrix6::from_fn(|r, c| j[(r, if c < held { c } else { c + 1 })]);
+    six.singular_values().min()
+}
+
+/// The smallest singular value of the six other joints' Jacobian above which a seed off the source
+/// across the family must give back the source.
+const WELL_CONDITIONED: f64 = 1e-2;
+
+/// The round trip at a configuration's own parameter and the search over the family.
+fn round_trip<K>(robot: &K, description: &Description, held: usize, samples: usize, seed: u64)
+where
+    K: RedundantInverseKinematics<7> + Jacobian<7>,
+{
+    let mut rng = SplitMix64::new(seed);
+    let options = NumericIkOptions::DEFAULT;
+    let (mut checked, mut compared, mut worst_position) = (0, 0, 0.0f64);
+    let (mut poorly_conditioned, mut numeric_closer, mut source_closer) = (0, 0, 0);
+    let mut first_numeric_closer: Option<String> = None;
+    while checked < samples {
+        let source = random_joints(description, &mut rng);
+        // Away from the singularities of the six-joint chain (its wrist, shoulder and elbow).
+        if chain_conditioning(robot, held, &source) < 1e-4 {
+            continue;
+        }
+        checked += 1;
+        let pose = robot.forward(&source);
+        let free = robot.free_of(&source);
+        assert_eq!(free, source[held]);
+        let solutions = robot.inverse_at(&pose, free).unwrap_or_else(|e| {
+            panic!("{}: inverse_at of {source:?} failed: {e}", description.name)
+        });
+        let closest = solutions
+            .iter()
+            .map(|q| max_difference(q, &source))
+            .fold(f64::INFINITY, f64::min);
+        assert!(
+            closest <= 1e-9,
+            "{}: {source:?} is not among {solutions:?} (closest {closest:e})",
+            description.name
+        );
+        for q in solutions.iter() {
+            assert_eq!(q[held], free, "{}: the held joint moved", description.name);
+            let (position, angle) = pose_error(&robot.forward(q), &pose);
+            assert!(
+                position <= 1e-12 && angle <= 1e-12,
+                "{}: {q:?} misses the pose of {source:?} by {position:e} m, {angle:e} rad",
+                description.name
+            );
+            assert!(within_limits(description, q), "{}: {q:?}", description.name);
+            worst_position = worst_position.max(position);
+        }
+
+        // A seed off the source across the family (the noise with its component along the
+        // self-motion removed): the source is the nearest point of the family.
+        let n = null_direction(&robot.jacobian(&source));
+        let noise = SMatrix::<f64, 7, 1>::from_fn(|_, _| rng.uniform(-1e-3, 1e-3));
+        let across = noise - n * n.dot(&noise);
+        let seed: [f64; 7] = std::array::from_fn(|j| source[j] + across[j]);
+        let nearest = robot.inverse_nearest(&pose, &seed).unwrap_or_else(|e| {
+            panic!(
+                "{}: inverse_nearest from {seed:?} failed: {e}",
+                description.name
+            )
+        });
+        if chain_conditioning(robot, held, &source) >= WELL_CONDITIONED {
+            assert!(
+                max_difference(&nearest, &source) <= 1e-9,
+                "{}: inverse_nearest from {seed:?} gave {nearest:?}, not {source:?} ({:e})",
+                description.name,
+                max_difference(&nearest, &source)
+            );
+        } else {
+            // Near a singularity of the six joints the family turns fast: the source is still a
+            // stationary point of the distance, but it may not be the nearest.
+            poorly_conditioned += 1;
+            if squared_distance(&nearest, &seed) > squared_distance(&source, &seed) + 1e-15 {
+                source_closer += 1;
+            }
+        }
+
+        // Any seed nearby: exact, within the limits, and no farther than the numeric solver's.
+        let seed: [f64; 7] = std::array::from_fn(|j| source[j] + rng.uniform(-0.05, 0.05));
+        let nearest = robot.inverse_nearest(&pose, &seed).unwrap_or_else(|e| {
+            panic!(
+                "{}: inverse_nearest from {seed:?} failed: {e}",
+                description.name
+            )
+        });
+        let (position, angle) = pose_error(&robot.forward(&nearest), &pose);
+        assert!(
+            position <= 1e-12 && angle <= 1e-12,
+            "{position:e} m, {angle:e} rad"
+        );
+        assert!(within_limits(description, &nearest), "{nearest:?}");
+        if let Ok(numeric) =
+            inverse_nearest_generated(robot, &description.joints, &pose, &seed, &options)
+        {
+            compared += 1;
+            let (ours, theirs) = (
+                squared_distance(&nearest, &seed).sqrt(),
+                squared_distance(&numeric, &seed).sqrt(),
+            );
+            if ours > theirs + 1e-9 {
+                numeric_closer += 1;
+            }
+            // Near a singularity of the six joints the family folds back in the parameter and
+            // the search can miss the closest point (counted and bounded below).
+            if ours > theirs + 1e-9 && first_numeric_closer.is_none() {
+                first_numeric_closer = Some(format!(
+                    "from {seed:?} inverse_nearest gave {nearest:?} ({ours}), the numeric solver \
+                     {numeric:?} ({theirs})"
+                ));
+            }
+        }
+    }
+    eprintln!(
+        "{}: {checked} configurations ({poorly_conditioned} near a singularity of the six \
+         joints; there the source was closer to the seed than inverse_nearest's answer \
+         {source_closer} times), {compared} compared with the numeric solver ({numeric_closer} \
+         closer than ours), worst position {worst_position:e} m",
+        description.name
+    );
+    // The search is local: where the family folds back in the parameter or two branches come
+    // close (near singularities of the six joints) it can stop at a farther point; rarely.
+    assert!(
+        numeric_closer * 100 <= compared && source_closer * 100 <= checked,
+        "{}: the numeric solver was closer {numeric_closer} times in {compared} (first: {}), \
+         the source {source_closer} times in {checked}",
+        description.name,
+        first_numeric_closer.unwrap_or_default()
+    );
+}
+
+#[test]
+fn iiwa14_round_trip_over_the_family() {
+    assert_eq!(Iiwa14::FREE_JOINT, 6);
+    round_trip(&Iiwa14, &Iiwa14::DESCRIPTION, 6, SAMPLES, 71);
+}
+
+#[test]
+fn panda_round_trip_over_the_family() {
+    assert_eq!(Panda::FREE_JOINT, 6);
+    round_trip(&Panda, &Panda::DESCRIPTION, 6, SAMPLES, 72);
+}
+
+/// Sweeps the parameter from a configuration's own value in both directions in steps of 1e-3 rad,
+/// following the solution nearest the previous one: each step moves the joints by about the
+/// self-motion's speed times the step (no branch jump), until the branch leaves the limits or
+/// nears a singularity of the six-joint chain.
+fn sweep<K>(robot: &K, description: &Description, held: usize, poses: usize, seed: u64)
+where
+    K: RedundantInverseKinematics<7> + Jacobian<7>,
+{
+    const STEP: f64 = 1e-3;
+    let mut rng = SplitMix64::new(seed);
+    let (lower, upper) = robot.free_range();
+    let mut steps = 0;
+    for _ in 0..poses {
+        let source = random_joints(description, &mut rng);
+        let pose = robot.forward(&source);
+        for direction in [1.0, -1.0] {
+            let mut previous = source;
+            loop {
+                let v = previous[held] + direction * STEP;
+                if v < lower || v > upper || chain_conditioning(robot, held, &previous) < 1e-2 {
+                    break;
+                }
+                let Ok(solutions) = robot.inverse_at(&pose, v) else {
+                    break;
+                };
+                let next = solutions
+                    .iter()
+                    .min_by(|a, b| {
+                        squared_distance(a, &previous).total_cmp(&squared_distance(b, &previous))
+                    })
+                    .copied()
+                    .expect("a solution");
+                // The joint speed along the family, with the held joint at speed 1.
+                let n = null_direction(&robot.jacobian(&previous));
+                let speed = (n / n[held].abs()).amax();
+                let moved = max_difference(&next, &previous);
+                if moved > 2.0 * speed * STEP + 1e-9 {
+                    // The branch left the limits here (its neighbour is another branch).
+                    let predicted: [f64; 7] =
+                        std::array::from_fn(|j| previous[j] + direction * STEP * n[j] / n[held]);
+                    assert!(
+                        limit_margin(description, &predicted) < 1e-5,
+                        "{}: the family jumps by {moved} at parameter {v} (speed {speed}) for \
+                         the pose of {source:?}",
+                        description.name
+                    );
+                    break;
+                }
+                previous = next;
+                steps += 1;
+            }
+        }
+    }
+    assert!(steps > 1000, "{}: only {steps} steps", description.name);
+}
+
+#[test]
+fn iiwa14_family_is_continuous() {
+    sweep(&Iiwa14, &Iiwa14::DESCRIPTION, 6, 20, 73);
+}
+
+#[test]
+fn panda_family_is_continuous() {
+    sweep(&Panda, &Panda::DESCRIPTION, 6, 20, 74);
+}
+
+#[test]
+fn inverse_is_inverse_at_the_reference() {
+    let mut rng = SplitMix64::new(75);
+    for _ in 0..200 {
+        let mut q = random_joints(&Panda::DESCRIPTION, &mut rng);
+        q[6] = Panda.reference();
+        let pose = Panda.forward(&q);
+        let at = Panda.inverse_at(&pose, Panda.reference()).unwrap();
+        assert_eq!(Panda.inverse(&pose).unwrap(), at);
+        let branches = Panda.inverse_branches(&pose).unwrap();
+        assert!(!branches.is_empty() && branches.len() <= at.len());
+    }
+    assert_eq!(Iiwa14.reference(), 0.0);
+    let limits = Iiwa14::LIMITS[6].unwrap();
+    assert_eq!(Iiwa14.free_range(), (limits.lower, limits.upper));
+}
+
+#[test]
+fn errors_are_typed() {
+    let q = [0.3, 0.5, -0.2, -1.2, 0.4, 1.1, 0.2];
+    let pose = Panda.forward(&q);
+    // The free parameter outside joint 7's limits names joint 7.
+    match Panda.inverse_at(&pose, 3.0) {
+        Err(IkError::OutsideLimits { joint: 7, name, .. }) => assert_eq!(name, "joint_7"),
+        other => panic!("{other:?}"),
+    }
+    assert!(matches!(
+        Panda.inverse_at(&pose, f64::NAN),
+        Err(IkError::InvalidJoints { .. })
+    ));
+    let far = Isometry3::translation(5.0, 0.0, 0.0);
+    assert!(matches!(
+        Panda.inverse_at(&far, 0.0),
+        Err(IkError::Unreachable { .. })
+    ));
+    assert!(matches!(
+        Panda.inverse_nearest(&far, &q),
+        Err(IkError::Unreachable { .. })
+    ));
+    assert!(matches!(
+        Iiwa14.inverse_nearest(&pose, &[f64::NAN; 7]),
+        Err(IkError::InvalidJoints { .. })
+    ));
+    let nan = Isometry3::translation(f64::NAN, 0.0, 0.0);
+    assert!(matches!(
+        Iiwa14.inverse_at(&nan, 0.0),
+        Err(IkError::InvalidPose { .. })
+    ));
+}
