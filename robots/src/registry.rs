@@ -446,7 +446,7 @@ macro_rules! redundant {
                         chain,
                         samples,
                         seed,
-                        |_| true,
+                        |q| builtin::six_joints_regular(&crate::$ty, crate::$ty::FREE_JOINT, q),
                     )
                 },
             }),

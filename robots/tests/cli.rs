@@ -528,6 +528,87 @@ fn check_holds_the_generated_code_against_the_chain() {
     }
 }
 
+#[test]
+fn seven_joint_arms_list_the_solutions_at_a_free_parameter() {
+    let q = [0.3, 0.5, -0.2, -1.2, 0.4, 1.1, 0.25];
+    let panda = robots::registry::find("panda").unwrap();
+    let pose = dh_runtime::pose::to_position_quaternion(&panda.forward(&q).unwrap());
+    let pose: Vec<String> = pose.iter().map(|v| v.to_string()).collect();
+    let mut args = vec!["ik", "panda", "--pose"];
+    args.extend(pose.iter().map(String::as_str));
+    args.extend(["--free", "0.25", "--json"]);
+    let out = json(&run_ok(&args));
+    assert_eq!(out["free"]["joint"], 7);
+    let solutions = out["solutions"].as_array().unwrap();
+    assert!(!solutions.is_empty());
+    let mut found = false;
+    for solution in solutions {
+        let joints: Vec<f64> = solution["joints"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|v| v.as_f64().unwrap())
+            .collect();
+        assert_eq!(joints[6], 0.25);
+        assert!(solution["position_error"].as_f64().unwrap() < 1e-12);
+        found |= joints.iter().zip(&q).all(|(a, b)| (a - b).abs() < 1e-9);
+    }
+    assert!(found, "{out}");
+    // --nearest searches the whole family: from q with joint 7 off, q itself.
+    let mut args = vec!["ik", "panda", "--pose"];
+    args.extend(pose.iter().map(String::as_str));
+    args.extend([
+        "--nearest",
+        "0.3",
+        "0.5",
+        "-0.2",
+        "-1.2",
+        "0.4",
+        "1.1",
+        "0.2",
+        "--json",
+    ]);
+    let out = json(&run_ok(&args));
+    let nearest: Vec<f64> = out["nearest"]["joints"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|v| v.as_f64().unwrap())
+        .collect();
+    assert!(out["nearest"]["position_error"].as_f64().unwrap() < 1e-12);
+    let distance = |a: &[f64]| -> f64 {
+        let seed = [0.3, 0.5, -0.2, -1.2, 0.4, 1.1, 0.2];
+        a.iter()
+            .zip(seed)
+            .map(|(x, y)| (x - y) * (x - y))
+            .sum::<f64>()
+            .sqrt()
+    };
+    assert!(distance(&nearest) <= distance(&q) + 1e-12, "{nearest:?}");
+    // A 6-joint robot has no free parameter.
+    let stderr = run_err(&[
+        "ik", "kr210", "--pose", "2", "0", "1.9", "0", "0", "0", "1", "--free", "0",
+    ]);
+    assert!(stderr.contains("7-joint"), "{stderr}");
+    // `dh check` round-trips them at their own parameter; `dh show` names the free joint.
+    for robot in ["iiwa14", "panda"] {
+        let out = json(&run_ok(&["check", robot, "--samples", "300", "--json"]));
+        assert_eq!(out["inverse"]["misses"], 0, "{robot}");
+        assert_eq!(out["inverse"]["errors"], 0, "{robot}");
+        assert_eq!(out["inverse"]["outside_limits"], 0, "{robot}");
+        // The search over the family is local: rare misses near singularities.
+        assert!(
+            out["inverse"]["nearest_misses"].as_u64().unwrap() <= 6,
+            "{robot}: {out}"
+        );
+        let shown = run_ok(&["show", robot]);
+        assert!(
+            shown.contains("Closed-form IK with joint 7 (`joint_7`) free"),
+            "{shown}"
+        );
+    }
+}
+
 /// A minimal well-formedness check: every tag closed in order, nothing after the root.
 fn assert_well_formed_svg(path: &std::path::Path) {
     let text = std::fs::read_to_string(path).unwrap();

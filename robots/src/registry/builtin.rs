@@ -62,6 +62,21 @@ pub(super) struct Texts {
 /// A generated robot's position-only inverse kinematics with the wrist held (nearest to `current`).
 pub(super) type PositionNearest = fn(&Point3<f64>, &[f64; 6]) -> Result<[f64; 6], IkError>;
 
+/// Round trips of a 7-joint arm whose six non-held joints have a Jacobian with a smallest singular
+/// value below this are skipped by `check_inverse` (at the stretched elbow or a wrist singularity
+/// the source is recovered only to about the square root of the rounding).
+pub(super) const SIX_JOINTS_SINGULAR: f64 = 1e-4;
+
+/// Whether the six joints other than `held` are away from their singularities at `q`
+/// ([`SIX_JOINTS_SINGULAR`]).
+pub(super) fn six_joints_regular(robot: &impl Jacobian<7>, held: usize, q: &[f64; 7]) -> bool {
+    let jacobian = robot.jacobian(q);
+    let six = dh_runtime::nalgebra::Matrix6::from_fn(|r, c| {
+        jacobian[(r, if c < held { c } else { c + 1 })]
+    });
+    six.singular_values().min() >= SIX_JOINTS_SINGULAR
+}
+
 /// A generated 7-joint robot's `inverse_at`, its solutions as vectors.
 pub(super) type InverseAt = fn(&Isometry3<f64>, f64) -> Result<Vec<Vec<f64>>, IkError>;
 

@@ -64,9 +64,11 @@ pub const NEAREST_OFFSETS: [f64; 24] = [
     0.0005, 0.001, 0.002, 0.0035, 0.005, 0.01, 0.015, 0.02, 0.025, 0.03, 0.035, 0.04, 0.045, 0.05,
     0.055, 0.06, 0.08, 0.1, 0.15, 0.2, 0.3, 0.45, 0.65, 0.9,
 ];
-/// How near the seed (largest joint difference, radians) the second-nearest solution at the
-/// start value must be for [`Redundant::nearest`] to search from it too.
+/// How near the seed (largest joint difference, radians) another solution at the start value
+/// must be for [`Redundant::nearest`] to search from it too (up to [`MORE_STARTS`] of them).
 pub const RUNNER_UP: f64 = 0.5;
+/// How many other solutions at the start value [`Redundant::nearest`] searches from at most.
+pub const MORE_STARTS: usize = 3;
 /// How far apart (largest joint difference, radians) two solutions at one parameter value may be
 /// for [`Redundant::nearest`] to try the other's branch too (two branches meeting at a fold).
 pub const FOLD_NEIGHBOUR: f64 = 0.1;
@@ -224,7 +226,7 @@ impl Redundant {
     /// A solution of `pose` close to `current` over the whole one-parameter family (squared joint
     /// distance, every joint weighted 1): a local search over the held joint's value, seeded at
     /// `free_of(current)` moved into its limits. `solve` gives every solution at a value (exact,
-    /// verified); the search starts from the nearest of them (and the runner-up within
+    /// verified); the search starts from the nearest of them (and the others within
     /// [`RUNNER_UP`]), steps the value by Gauss–Newton and then Newton with a secant derivative
     /// on the distance along the self-motion, whose tangent comes from `jacobian` (the base-frame
     /// Jacobian), stops short of the limits the family runs into ([`LIMIT_MARGIN`]), keeps a step
@@ -303,23 +305,24 @@ impl Redundant {
                 }
             }
         }
-        // The runner-up at the start value too (near the elbow's or the wrist's singularity two
-        // branches are close there and either may lead to the closest point).
-        let mut runner_up: Option<(f64, [f64; 7])> = None;
+        // The other solutions near the seed at the start value too (near the elbow's or the
+        // wrist's singularity branches come close there and any may lead to the closest point).
+        let mut starts = [(0.0, [0.0; 7]); MORE_STARTS];
+        let mut count = 0;
         if closest_to(best.1[self.held_index()], current, &mut set).is_ok() {
             for q in set.iter() {
-                let d = squared_distance(q, current);
-                if max_difference(q, &best.1) > 1e-9
+                if count < MORE_STARTS
+                    && max_difference(q, &best.1) > 1e-9
                     && max_difference(q, current) <= RUNNER_UP
-                    && runner_up.is_none_or(|(r, _)| d < r)
                 {
-                    runner_up = Some((d, *q));
+                    starts[count] = (squared_distance(q, current), *q);
+                    count += 1;
                 }
             }
         }
         best = self.descend(best, current, &mut closest_to, &jacobian, &mut set);
-        if let Some(start) = runner_up {
-            let other = self.descend(start, current, &mut closest_to, &jacobian, &mut set);
+        for start in &starts[..count] {
+            let other = self.descend(*start, current, &mut closest_to, &jacobian, &mut set);
             if other.0 < best.0 {
                 best = other;
             }

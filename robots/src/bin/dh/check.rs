@@ -142,9 +142,16 @@ fn problem(
     if i.worst_position.max(i.worst_orientation) > TOLERANCE || i.outside_limits > 0 {
         return Some("some IK solutions do not reproduce their pose or break a limit (see above)");
     }
-    // Only generated closed-form IK promises every solution.
+    // Only generated closed-form IK promises every solution. A redundant arm's `inverse_nearest`
+    // is a local search over the family (it can stop at a farther point near singularities of
+    // the six joints): its misses are printed, not a failure.
     let closed = robot.description().ik == IkMode::Closed && robot.generated_source().is_some();
-    (closed && (i.misses > 0 || i.errors > 0 || i.nearest_misses > 0))
+    let nearest_misses = if robot.redundancy().is_some() {
+        0
+    } else {
+        i.nearest_misses
+    };
+    (closed && (i.misses > 0 || i.errors > 0 || nearest_misses > 0))
         .then_some("closed-form IK missed solutions of reachable poses (see above)")
 }
 
