@@ -50,8 +50,8 @@ use nalgebra::{Isometry3, Matrix3, Vector3};
 pub use families::{Branch, BranchSide, Family, Parallel, Spherical};
 pub use position_only::most_position_solutions;
 pub use redundant::{
-    Held, Redundant, Verify7, BRANCH_MISSING, FOLD_NEIGHBOUR, LIMIT_MARGIN, MORE_STARTS,
-    NEAREST_OFFSETS, NEAREST_SCAN, NEAREST_STEPS, RUNNER_UP,
+    Held, Redundant, Verify7, BRANCH_MISSING, CONVERGED_STEP, FOLD_NEIGHBOUR, LIMIT_MARGIN,
+    MORE_STARTS, NEAREST_OFFSETS, NEAREST_SCAN, NEAREST_STEPS, RUNNER_UP,
 };
 pub use sink::{
     Mode, LIMIT_SNAP, SNAPPED_TOLERANCE, VERIFY_ANGLE_TOLERANCE, VERIFY_POSITION_TOLERANCE,

@@ -54,7 +54,9 @@ pub trait Verify7: Fn(&[(f64, f64); 7], &[f64; 7]) -> (Matrix3<f64>, Vector3<f64
 impl<F: Fn(&[(f64, f64); 7], &[f64; 7]) -> (Matrix3<f64>, Vector3<f64>)> Verify7 for F {}
 
 /// How many times [`Redundant::nearest`] steps the parameter at most.
-pub const NEAREST_STEPS: usize = 40;
+pub const NEAREST_STEPS: usize = 16;
+/// A step of the parameter (radians) below which [`Redundant::nearest`] stops.
+pub const CONVERGED_STEP: f64 = 1e-11;
 /// When the solution nearest the seed at the seed's own parameter value is farther than this from
 /// it (largest joint difference, radians), [`Redundant::nearest`] also tries the values
 /// [`NEAREST_OFFSETS`] away.
@@ -419,7 +421,8 @@ impl Redundant {
                 }
                 step *= 0.5;
             }
-            if !improved || step.abs() < 1e-13 {
+            // Newton's steps shrink superlinearly: one this small leaves nothing to gain.
+            if !improved || step.abs() < CONVERGED_STEP {
                 break;
             }
         }
