@@ -79,9 +79,9 @@ pub fn emit(
                 mode: ::dh_runtime::__private::Mode,
                 solutions: &mut ::dh_runtime::Solutions<7, C>,
             ) -> ::core::result::Result<(), ::dh_runtime::IkError> {
-                // A `static`, so that the plan's fields are loads from constant memory, which the
-                // compiler folds once the interpreter is inlined.
-                static PLAN: ::dh_runtime::__private::Redundant = #ident::IK_PLAN;
+                // A `const`, not a `static` (see the six-joint solver): only a constant's value
+                // is visible in the caller's crate, where the interpreter is inlined.
+                const PLAN: ::dh_runtime::__private::Redundant = #ident::IK_PLAN;
                 PLAN.solve_at_into(
                     pose,
                     free,
@@ -147,7 +147,7 @@ pub fn emit(
                 pose: &::dh_runtime::nalgebra::Isometry3<f64>,
                 current: &[f64; 7],
             ) -> ::core::result::Result<[f64; 7], ::dh_runtime::IkError> {
-                static PLAN: ::dh_runtime::__private::Redundant = #ident::IK_PLAN;
+                const PLAN: ::dh_runtime::__private::Redundant = #ident::IK_PLAN;
                 PLAN.nearest(
                     current,
                     |free: f64, solutions: &mut ::dh_runtime::Solutions<7, #most_literal>| {
