@@ -302,3 +302,32 @@ fn random_poses_never_give_nan() {
         "{solved} solved, {refused} refused"
     );
 }
+
+/// Joint 1 exactly at its lower limit, 1e-10 rad of joint 3 off the shoulder singularity (the
+/// wrist centre where the two joint-1 solutions meet): joint 1 comes out about 1e-8 beyond the
+/// limit (√(rounding)), and moving it alone onto the limit missed the pose; the joints after it
+/// now follow the move. (Found by the `inverse` fuzz target.)
+#[test]
+fn puma_joint_1_at_its_limit_near_the_shoulder_singularity_is_solved() {
+    use robots::Puma560;
+    let description = load("puma560.yaml");
+    let q = [
+        -2.792526803190927,
+        1.8371737583632965,
+        -2.05627224829429,
+        -0.9770035432698189,
+        -1.6189869620506185,
+        3.5363201628841248,
+    ];
+    let pose = Puma560.forward(&q);
+    let solutions = Puma560.inverse(&pose).unwrap();
+    assert!(!solutions.is_empty());
+    for s in &solutions {
+        assert!(within_limits(&description, s), "{s:?}");
+        let (position, angle) = pose_error(&Puma560.forward(s), &pose);
+        assert!(
+            position <= 1e-10 && angle <= 1e-10,
+            "{s:?}: {position:e} m, {angle:e} rad"
+        );
+    }
+}

@@ -1,12 +1,17 @@
 //! The families of plans and how each one's steps are chained: which step feeds which, and how
 //! the branches are enumerated.
 
+use core::f64::consts::PI;
+
 use nalgebra::{Matrix3, Vector3};
 
 use super::super::angles::{trade_into, wrap};
 use super::super::subproblems::{harmonic, mat_vec, perpendicular, rotate, vector, Harmonic};
 use super::sink::Sink;
-use super::steps::{Angle, ArmBranch, ElbowBranch, ParallelWrist, Position, Shoulder, Wrist};
+use super::steps::{
+    Angle, ArmBranch, ElbowBranch, ParallelWrist, Position, Shoulder, Wrist, SHOULDER_NEARLY_FREE,
+    WRIST_FREE_SINE,
+};
 use super::Verify;
 use crate::IkError;
 
@@ -70,13 +75,15 @@ impl Spherical {
             }
             let mut wrists = [arm.q; 2];
             let n = self.wrists(arm, &axis6, &reference, seed[3], sink, &mut wrists);
-            if n == 1 {
-                // One wrist branch: perhaps the singularity, where joints 4 and 6 trade.
-                self.free_within_limits(arm, &axis6, sink, &mut wrists[0]);
-            }
+            // At or near the singularity joints 4 and 6 trade: within the limits, if they can.
+            self.fit_wrists(arm, &axis6, sink, &mut wrists, n);
             for w in &wrists[..n] {
                 sink.push(&joined(arm, w));
             }
+        }
+        if sink.out.is_empty() && count > 0 {
+            // The wrist centre on axis 1, say: joint 1 free, and its seed blocks a wrist joint.
+            self.free_first_within_limits(&wrist, &axis6, &reference, seed, sink);
         }
         if sink.out.is_empty() && blocked {
             // Only on failure: score every branch over all six joints to name the joint.
@@ -91,8 +98,27 @@ impl Spherical {
         Ok(())
     }
 
-    /// At the wrist singularity (only q4 + s·q6 determined; joint 4 kept its seed), the
-    /// least shift of joints 4 and 6 along it that puts both within their limits.
+    /// [`free_within_limits`](Self::free_within_limits) for each of the `n` wrist branches with
+    /// joint 4 or 6 outside its limits.
+    #[inline(always)]
+    fn fit_wrists<const C: usize, F: Verify>(
+        &self,
+        arm: &ArmBranch,
+        axis6: &Vector3<f64>,
+        sink: &Sink<'_, C, F>,
+        wrists: &mut [[Angle; 3]; 2],
+        n: usize,
+    ) {
+        for wrist in wrists[..n].iter_mut() {
+            if !(sink.allows(3, wrist[0].value) && sink.allows(5, wrist[2].value)) {
+                self.free_within_limits(arm, axis6, sink, wrist);
+            }
+        }
+    }
+
+    /// At or near the wrist singularity (only q4 + s·q6 determined, joint 4 kept its seed; or
+    /// nearly so, see [`WRIST_NEARLY_FREE_SINE`](super::WRIST_NEARLY_FREE_SINE)), the least shift
+    /// of joints 4 and 6 along it that puts both within their limits.
     #[cold]
     fn free_within_limits<const C: usize, F: Verify>(
         &self,
@@ -105,13 +131,180 @@ impl Spherical {
         if sink.allows(3, q4.value) && sink.allows(5, q6.value) {
             return;
         }
-        let Some(sign) = self.wrist.free_sign(&self.position.undo(arm, axis6)) else {
+        let Some((sign, sine)) = self.wrist.free_sign(&self.position.undo(arm, axis6)) else {
             return;
         };
         let (limits4, limits6) = (sink.plan_limits(3), sink.plan_limits(5));
-        if let Some(shift) = trade_into(q4.value, limits4, q6.value, limits6, sign) {
+        let shift = trade_into(q4.value, limits4, q6.value, limits6, sign);
+        if let Some(shift) = shift.filter(|s| s.abs() * sine <= PI * WRIST_FREE_SINE) {
             wrist[0] = Angle::kept(q4.value + shift);
             wrist[2] = Angle::kept(q6.value - sign * shift);
+        }
+    }
+
+    /// Where the position leaves joint 1 free (its value follows the seed: the wrist centre on
+    /// axis 1) or nearly free ([`Position::nearly_free_first`]) and every branch at the seed's value is blocked by a limit: the branches at the
+    /// value of joint 1 nearest the seed among [`FREE_SCAN`] across its range whose branches are
+    /// within the limits, or else at the value that golden-section searches around the scan's
+    /// least local minima of the limit gap find (whose last 1e-7 the sink's snap onto the limits
+    /// closes). The wrist joints
+    /// follow joint 1, so its choice decides whether they fit in their limits.
+    #[cold]
+    fn free_first_within_limits<const C: usize, F: Verify>(
+        &self,
+        wrist: &Vector3<f64>,
+        axis6: &Vector3<f64>,
+        reference: &Vector3<f64>,
+        seed: &[f64; 6],
+        sink: &mut Sink<'_, C, F>,
+    ) {
+        let nearly_free = self.position.nearly_free_first(wrist);
+        let first_at = |value: f64, sink: &mut Sink<'_, C, F>| {
+            let mut arms = [ArmBranch {
+                q: [Angle::kept(0.0); 3],
+                sum: (1.0, 0.0),
+                index: [0, 0],
+            }; 4];
+            let count = if nearly_free.is_some() {
+                self.position
+                    .solve_with_first(wrist, value, seed[1], &mut sink.failures, &mut arms)
+            } else {
+                let rest = [value, seed[1], seed[2]];
+                self.position
+                    .solve(wrist, &rest, &mut sink.failures, &mut arms)
+                    .unwrap_or(0)
+            };
+            (arms, count)
+        };
+        let whole = sink.plan_limits(0).unwrap_or((-PI, PI));
+        // Where to look: the whole range of a free joint 1; for a nearly free one, about each
+        // computed value as far as the point stays within SHOULDER_NEARLY_FREE.
+        let mut windows = [whole; 2];
+        let mut count = 1;
+        let mut solved = [ArmBranch {
+            q: [Angle::kept(0.0); 3],
+            sum: (1.0, 0.0),
+            index: [0, 0],
+        }; 4];
+        let arms = self
+            .position
+            .solve(
+                wrist,
+                &[seed[0], seed[1], seed[2]],
+                &mut sink.failures,
+                &mut solved,
+            )
+            .unwrap_or(0);
+        if arms == 0 {
+            return;
+        }
+        match nearly_free {
+            Some(r) if r * PI > SHOULDER_NEARLY_FREE => {
+                let half = SHOULDER_NEARLY_FREE / r;
+                count = 0;
+                for arm in &solved[..arms] {
+                    let centre = arm.q[0].value;
+                    if arm.index[1] == 0 && count < 2 {
+                        windows[count] = (centre - half, centre + half);
+                        count += 1;
+                    }
+                }
+            }
+            Some(_) => {}
+            None => {
+                // Free only if another seed moves joint 1.
+                let (at_turned, _) = first_at(wrap(seed[0] + 1.0), sink);
+                if (at_turned[0].q[0].value - solved[0].q[0].value).abs() < 0.5 {
+                    return;
+                }
+            }
+        }
+        // The least total gap over the branches at joint 1 = `value`.
+        let gap_at = |value: f64, sink: &mut Sink<'_, C, F>| {
+            let (arms, count) = first_at(value, sink);
+            let mut least = f64::INFINITY;
+            for arm in &arms[..count] {
+                let mut wrists = [arm.q; 2];
+                let n = self.wrists(arm, axis6, reference, seed[3], sink, &mut wrists);
+                self.fit_wrists(arm, axis6, sink, &mut wrists, n);
+                for w in &wrists[..n] {
+                    least = least.min(sink.limit_gap(&joined(arm, w)));
+                }
+            }
+            least
+        };
+        let push_at = |value: f64, sink: &mut Sink<'_, C, F>| {
+            let (arms, count) = first_at(value, sink);
+            for arm in &arms[..count] {
+                if !sink.within(&arm.q) {
+                    continue;
+                }
+                let mut wrists = [arm.q; 2];
+                let n = self.wrists(arm, axis6, reference, seed[3], sink, &mut wrists);
+                self.fit_wrists(arm, axis6, sink, &mut wrists, n);
+                for w in &wrists[..n] {
+                    sink.push(&joined(arm, w));
+                }
+            }
+        };
+        for &(lower, upper) in &windows[..count] {
+            let values: [f64; FREE_SCAN + 1] =
+                core::array::from_fn(|k| lower + (upper - lower) * k as f64 / FREE_SCAN as f64);
+            let mut gaps = [0.0; FREE_SCAN + 1];
+            for (gap, &value) in gaps.iter_mut().zip(&values) {
+                *gap = gap_at(value, sink);
+            }
+            let distance = |k: usize| (values[k] - seed[0]).abs();
+            if let Some(k) = (0..=FREE_SCAN)
+                .filter(|&k| gaps[k] == 0.0)
+                .min_by(|&a, &b| distance(a).total_cmp(&distance(b)))
+            {
+                push_at(values[k], sink);
+                if !sink.out.is_empty() {
+                    return;
+                }
+                continue;
+            }
+            // None fits: refine the scan's local minima of the gap, least first, until one does.
+            let mut minima: [usize; FREE_SCAN + 1] = core::array::from_fn(|k| k);
+            let local = |k: usize| {
+                gaps[k].is_finite()
+                    && (k == 0 || gaps[k] <= gaps[k - 1])
+                    && (k == FREE_SCAN || gaps[k] <= gaps[k + 1])
+            };
+            minima.sort_unstable_by(|&a, &b| {
+                local(b).cmp(&local(a)).then(gaps[a].total_cmp(&gaps[b]))
+            });
+            for &best in minima.iter().take(FREE_MINIMA) {
+                if !local(best) {
+                    break;
+                }
+                let (mut a, mut b) = (
+                    values[best.saturating_sub(1)],
+                    values[(best + 1).min(FREE_SCAN)],
+                );
+                let ratio = 0.5 * (crate::math::sqrt(5.0) - 1.0);
+                let (mut c, mut d) = (b - ratio * (b - a), a + ratio * (b - a));
+                let (mut gc, mut gd) = (gap_at(c, sink), gap_at(d, sink));
+                for _ in 0..FREE_REFINE {
+                    if gc == 0.0 || gd == 0.0 {
+                        break;
+                    }
+                    if gc < gd {
+                        (b, d, gd) = (d, c, gc);
+                        c = b - ratio * (b - a);
+                        gc = gap_at(c, sink);
+                    } else {
+                        (a, c, gc) = (c, d, gd);
+                        d = a + ratio * (b - a);
+                        gd = gap_at(d, sink);
+                    }
+                }
+                push_at(if gc <= gd { c } else { d }, sink);
+                if !sink.out.is_empty() {
+                    return;
+                }
+            }
         }
     }
 
@@ -132,6 +325,17 @@ impl Spherical {
             .solve(&target, &turned, seed4, &mut sink.failures, out)
     }
 }
+
+/// How many intervals across joint 1's range a free joint 1 is scanned at for a value whose
+/// branches are within the limits.
+const FREE_SCAN: usize = 48;
+
+/// Golden-section steps refining the scan's best value of a free joint 1 when none fits: 0.618⁸⁰
+/// of two scan intervals is below the rounding of an angle.
+const FREE_REFINE: usize = 80;
+
+/// How many of the scan's local minima of the limit gap are refined at most.
+const FREE_MINIMA: usize = 4;
 
 /// Joints 1–3 of `arm` and 4–6 of `wrist`.
 #[inline(always)]
@@ -240,6 +444,12 @@ impl Parallel {
                                 .solve(&x, seed[1], &mut sink.failures, &mut elbows);
                         }
                     }
+                    let mut clamped = false;
+                    if n == 0 {
+                        // Out of reach by little: perhaps the rounding of joint 1 (polished).
+                        n = self.elbow.solve_clamped(&x, seed[1], &mut elbows);
+                        clamped = n > 0;
+                    }
                     let (st, ct) = spin.sin_cos;
                     for e in &elbows[..n] {
                         // q4 = ±(q2 + q3 + q4 − (q2 ± q3)).
@@ -252,7 +462,9 @@ impl Parallel {
                         };
                         let q = [*q1, e.q2, e.q3, q4, *q5, q6];
                         if pass == 0 {
-                            if sink.within(&q[..3]) {
+                            if sink.within(&q[..3]) && clamped {
+                                sink.push_clamped(&q);
+                            } else if sink.within(&q[..3]) {
                                 sink.push(&q);
                             } else {
                                 blocked = true;
@@ -301,7 +513,8 @@ impl Parallel {
         (spin, x)
     }
 
-    /// Where joint 6 is free at `q5` and `q6` (its seed) leaves Q out of the elbow's reach: the
+    /// Where joint 6 is free or nearly free at `q5` (see [`WRIST_NEARLY_FREE_SINE`]) and `q6`
+    /// (its seed, or its value from the rounding) leaves Q out of the elbow's reach: the
     /// q6 within its limits nearest to `q6` that puts Q on the edge of the reach (Q turns about
     /// W with the spin, so its distance from axis 2 is `K − 2 (A cos spin + B sin spin)`); `None`
     /// when joint 6 is not free or no q6 within the limits reaches.
@@ -314,7 +527,8 @@ impl Parallel {
         spin: &Angle,
         sink: &Sink<'_, C, F>,
     ) -> Option<Angle> {
-        let sign = self.wrist.free_sign(q5)?;
+        let (sign, sine) = self.wrist.free_sign(q5)?;
+        let most_turn = core::f64::consts::PI * WRIST_FREE_SINE / sine;
         let normal = &self.wrist.normal;
         // Q = c − R_n(spin) o, with c and o ⟂ n.
         let c = perpendicular(
@@ -337,7 +551,10 @@ impl Parallel {
                 let turn = wrap(crate::math::atan2(ss, cs) - spin.value);
                 // spin + sign · q6 is fixed.
                 let value = wrap(q6.value - sign * turn);
-                if sink.allows(5, value) && best.is_none_or(|(t, _)| turn.abs() < t.abs()) {
+                if turn.abs() <= most_turn
+                    && sink.allows(5, value)
+                    && best.is_none_or(|(t, _)| turn.abs() < t.abs())
+                {
                     best = Some((turn, value));
                 }
             }

@@ -29,6 +29,7 @@
 mod families;
 mod position_only;
 mod redundant;
+mod refine;
 mod sink;
 mod steps;
 
@@ -58,7 +59,8 @@ pub use sink::{
 };
 pub use steps::{
     half_turn, Angle, ArmBranch, Elbow, ElbowBranch, ParallelWrist, Position, Shoulder, Third,
-    Wrist, WristBranch, FAR_AWAY, SHOULDER_SINGULAR_DISTANCE, WRIST_FREE_SINE, WRIST_SINGULAR_SINE,
+    Wrist, WristBranch, ELBOW_CLAMP, FAR_AWAY, SHOULDER_NEARLY_FREE, SHOULDER_NEARLY_SINGULAR,
+    SHOULDER_SINGULAR_DISTANCE, WRIST_FREE_SINE, WRIST_NEARLY_FREE_SINE, WRIST_SINGULAR_SINE,
 };
 
 #[cfg(feature = "loader")]

@@ -6,6 +6,7 @@ use nalgebra::{Matrix3, Vector3};
 
 use super::super::angles::{equivalent, equivalent_range, nearest_outside};
 use super::super::failures::Failures;
+use super::refine::follow_held_joints;
 use super::steps::Angle;
 use crate::{trig, Solutions};
 
@@ -16,8 +17,9 @@ pub const VERIFY_ANGLE_TOLERANCE: f64 = 1e-9;
 
 /// How far (radians, or metres for a prismatic joint) beyond a limit a solution's joint may come
 /// out and be moved onto the limit: near a singularity a joint that is exactly at its limit is
-/// computed up to √(rounding) off. The moved solution is kept only if its forward kinematics
-/// reproduces the pose within [`SNAPPED_TOLERANCE`].
+/// computed up to √(rounding) off. The joints solved after it then follow it (a few Gauss–Newton
+/// steps), and the moved solution is kept only if its forward kinematics reproduces the pose
+/// within [`SNAPPED_TOLERANCE`] with every joint within its limits.
 pub const LIMIT_SNAP: f64 = 1e-7;
 /// Largest position (metres) and orientation (radians) error of a solution with a joint moved onto
 /// its limit ([`LIMIT_SNAP`]): tighter than an unmoved solution's, the move being a correction.
@@ -155,9 +157,9 @@ where
     }
 
     /// Moves each joint of `q` (description order) that lies outside its limits by at most
-    /// [`LIMIT_SNAP`] onto the limit, with its `sin_cos` and range; true when that leaves every
-    /// joint within its limits and the moved solution still reproduces the pose
-    /// ([`SNAPPED_TOLERANCE`]).
+    /// [`LIMIT_SNAP`] onto the limit, with its `sin_cos` and range, the other joints following
+    /// the move where it alone misses the pose; true when that leaves every joint within its
+    /// limits and the moved solution reproduces the pose ([`SNAPPED_TOLERANCE`]).
     #[cold]
     fn snap(
         &self,
@@ -166,10 +168,12 @@ where
         ranges: &mut [(f64, usize); 6],
     ) -> bool {
         let original = *q;
+        let mut moved = [false; 6];
         for j in 0..6 {
             if ranges[j].1 > 0 {
                 continue;
             }
+            moved[j] = true;
             let Some((lower, upper)) = self.pair(j) else {
                 return false;
             };
@@ -190,14 +194,51 @@ where
                 return false;
             }
         }
-        let (position2, angle2) = self.miss(q, sin_cos);
         let tolerance2 = SNAPPED_TOLERANCE * SNAPPED_TOLERANCE;
-        if position2 <= tolerance2 && angle2 <= tolerance2 {
+        let reproduces = |q: &[f64; 6], sin_cos: &[(f64, f64); 6]| {
+            let (position2, angle2) = self.miss(q, sin_cos);
+            position2 <= tolerance2 && angle2 <= tolerance2
+        };
+        if reproduces(q, sin_cos) {
             return true;
+        }
+        // The joints solved after a moved one were solved for its unmoved value: they follow it.
+        let (mut followed, mut followed_sin_cos) = (*q, *sin_cos);
+        if follow_held_joints(
+            &self.verify,
+            &self.rotation,
+            &self.translation,
+            self.prismatic,
+            &moved,
+            tolerance2,
+            &mut followed,
+            &mut followed_sin_cos,
+        ) && reproduces(&followed, &followed_sin_cos)
+        {
+            let followed_ranges: [(f64, usize); 6] =
+                core::array::from_fn(|j| self.range(j, followed[j]));
+            if followed_ranges.iter().all(|&(_, count)| count > 0) {
+                (*q, *sin_cos, *ranges) = (followed, followed_sin_cos, followed_ranges);
+                return true;
+            }
         }
         // Then reported as the limit it is, at the value the solver found.
         *q = original;
         false
+    }
+
+    /// How far in all (radians, or metres for a prismatic joint) the joints `values` (in the
+    /// plan's order) lie outside their limits: 0 for a branch within them.
+    #[cold]
+    pub fn limit_gap(&self, values: &[Angle; 6]) -> f64 {
+        let (q, _) = self.description_order(values);
+        let gap = |j: usize| match self.pair(j) {
+            Some(_) if self.inside(j, q[j]) => 0.0,
+            None => 0.0,
+            Some((lower, upper)) if self.prismatic[j] => (lower - q[j]).max(q[j] - upper),
+            Some((lower, upper)) => nearest_outside(q[j], lower, upper).0,
+        };
+        gap(0) + gap(1) + gap(2) + gap(3) + gap(4) + gap(5)
     }
 
     /// Records a branch whose joints `values` (in the plan's order) are blocked by the limits.
@@ -223,6 +264,61 @@ where
     /// Verifies the branch `values` (in the plan's order) and adds its solutions.
     #[inline(always)]
     pub fn push(&mut self, values: &[Angle; 6]) {
+        self.push_with(values, false);
+    }
+
+    /// [`push`](Self::push) for a branch solved with the point pulled onto the edge of the
+    /// elbow's reach ([`ELBOW_CLAMP`](super::ELBOW_CLAMP)): one that misses the pose by little is
+    /// polished by Gauss–Newton steps on all joints (within [`SNAPPED_TOLERANCE`]); one that
+    /// does not reproduce the pose records nothing (the elbow recorded the reach it missed).
+    #[cold]
+    pub fn push_clamped(&mut self, values: &[Angle; 6]) {
+        self.push_with(values, true);
+    }
+
+    /// Where a branch misses the pose by `(position2, angle2)` (at most [`ELBOW_CLAMP`](super::ELBOW_CLAMP) each, say a
+    /// clamped one, see [`push_clamped`](Self::push_clamped), or one within the verification's
+    /// tolerance but not [`SNAPPED_TOLERANCE`]): whether Gauss–Newton steps on all joints make it
+    /// reproduce the pose within [`SNAPPED_TOLERANCE`] with every joint within its limits (then
+    /// `q`, `sin_cos` and `ranges` are the polished ones; else they are left alone).
+    #[cold]
+    fn polish(
+        &self,
+        (position2, angle2): (f64, f64),
+        q: &mut [f64; 6],
+        sin_cos: &mut [(f64, f64); 6],
+        ranges: &mut [(f64, usize); 6],
+    ) -> bool {
+        let reach = super::ELBOW_CLAMP * super::ELBOW_CLAMP;
+        if !(position2 <= reach && angle2 <= reach) {
+            return false;
+        }
+        let tolerance2 = SNAPPED_TOLERANCE * SNAPPED_TOLERANCE;
+        let (mut polished, mut polished_sin_cos) = (*q, *sin_cos);
+        let reproduces = follow_held_joints(
+            &self.verify,
+            &self.rotation,
+            &self.translation,
+            self.prismatic,
+            &[false; 6],
+            tolerance2,
+            &mut polished,
+            &mut polished_sin_cos,
+        ) && {
+            let (p2, a2) = self.miss(&polished, &polished_sin_cos);
+            p2 <= tolerance2 && a2 <= tolerance2
+        };
+        let polished_ranges: [(f64, usize); 6] =
+            core::array::from_fn(|j| self.range(j, polished[j]));
+        if !reproduces || polished_ranges.iter().any(|&(_, count)| count == 0) {
+            return false;
+        }
+        (*q, *sin_cos, *ranges) = (polished, polished_sin_cos, polished_ranges);
+        true
+    }
+
+    #[inline(always)]
+    fn push_with(&mut self, values: &[Angle; 6], clamped: bool) {
         let (mut q, mut sin_cos) = self.description_order(values);
         // Joint by joint with literal indices (see `inside`).
         let mut ranges = [
@@ -250,8 +346,19 @@ where
             let within = position2 <= VERIFY_POSITION_TOLERANCE * VERIFY_POSITION_TOLERANCE
                 && angle2 <= VERIFY_ANGLE_TOLERANCE * VERIFY_ANGLE_TOLERANCE;
             if !within {
-                self.failures.record_inaccurate(position2, angle2);
-                return;
+                if !clamped {
+                    self.failures.record_inaccurate(position2, angle2);
+                    return;
+                }
+                if !self.polish((position2, angle2), &mut q, &mut sin_cos, &mut ranges) {
+                    return;
+                }
+            } else if position2 > SNAPPED_TOLERANCE * SNAPPED_TOLERANCE
+                || angle2 > SNAPPED_TOLERANCE * SNAPPED_TOLERANCE
+            {
+                // Near a singularity (√(rounding) in a joint): polished to the tighter tolerance
+                // where the steps get there, else kept as it is.
+                self.polish((position2, angle2), &mut q, &mut sin_cos, &mut ranges);
             }
         }
         let (limits, prismatic) = (self.limits, self.prismatic);

@@ -14,6 +14,13 @@ use crate::{arctan, math, trig};
 /// Below this distance (metres) of the point from axis 1 the shoulder is singular: joint 1 keeps
 /// its seed value (and its half-turn), which reproduces the pose to well within the tolerance.
 pub const SHOULDER_SINGULAR_DISTANCE: f64 = 1e-12;
+/// How far (metres) a choice of a nearly free joint 1 may move the point it places (see
+/// [`Position::nearly_free_first`]): well below the verification's tolerance.
+pub const SHOULDER_NEARLY_FREE: f64 = 1e-11;
+/// Within this distance (metres) of where joint 1 cannot move the point (for parallel axes 2 and
+/// 3: the wrist centre on axis 1) joint 1 counts as nearly free (see
+/// [`Position::nearly_free_first`]); farther, its error is within [`LIMIT_SNAP`](super::LIMIT_SNAP).
+pub const SHOULDER_NEARLY_SINGULAR: f64 = 1e-6;
 /// Below this `|sin|` of the angle between the first wrist axis and the axis it must point along,
 /// the wrist is singular: that joint keeps its seed value and the last one takes the rest.
 pub const WRIST_SINGULAR_SINE: f64 = 1e-13;
@@ -22,6 +29,17 @@ pub const WRIST_SINGULAR_SINE: f64 = 1e-13;
 /// then keeps its seed (moved within its limits) unless that puts the elbow out of reach; a
 /// choice off the true value by δ moves the pose by at most this sine times δ (≤ π · 1e-11).
 pub const WRIST_FREE_SINE: f64 = 1e-11;
+/// Below this `|sin|` of the angle between the wrist axes that line up at its singularity (4 and
+/// 6), the joints that trade there are nearly free: trading them by δ moves the orientation by
+/// this sine times δ, of which a trade may spend up to π · [`WRIST_FREE_SINE`]. Near the
+/// singularity the solved values carry rounding / sine of error, which can put a joint at its
+/// limit beyond it, or (three parallel axes) a stretched or folded elbow's point out of reach.
+pub const WRIST_NEARLY_FREE_SINE: f64 = 1e-3;
+/// How far (metres) beyond the elbow's reach a three-parallel-axes arm's point may come out and
+/// be pulled onto the edge of the reach, the branch then polished onto the pose by Gauss–Newton
+/// steps: near the shoulder singularity joint 1 carries √(rounding) of error, which moves the
+/// point of a stretched or folded elbow out of reach by that times the arm's length.
+pub const ELBOW_CLAMP: f64 = 1e-6;
 /// Points farther than this (metres) from axis 1 are rejected as unreachable before any
 /// arithmetic that could overflow.
 pub const FAR_AWAY: f64 = 1e12;
@@ -269,6 +287,24 @@ impl Elbow {
     }
 }
 
+impl Elbow {
+    /// Where the point at `x` (as for [`solve`](Self::solve)) lies beyond the elbow's reach by
+    /// at most [`ELBOW_CLAMP`]: the elbow solutions with it pulled onto the edge of the reach
+    /// (one stretched or folded elbow), which the caller polishes; 0 elsewhere.
+    #[cold]
+    pub fn solve_clamped(&self, x: &Vector3<f64>, seed2: f64, out: &mut [ElbowBranch; 2]) -> usize {
+        let across = perpendicular(&self.axis2, x);
+        let distance = math::sqrt(across.norm_squared());
+        let (near, far) = self.reach;
+        let edge = if distance > far { far } else { near };
+        if !((distance - edge).abs() <= ELBOW_CLAMP && distance > 0.0) {
+            return 0;
+        }
+        let pulled = x - across + across * (edge / distance);
+        self.solve(&pulled, seed2, &mut Failures::default(), out)
+    }
+}
+
 /// The third joint of an arm whose axes 1 and 2 meet: what sets the point's distance from where
 /// they meet.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -349,7 +385,94 @@ pub enum Position {
     },
 }
 
+/// The arm branches of parallel axes 2 and 3 for each of `shoulders` (joint 1) with the point at
+/// `u` from axis 1: joints 2 and 3 by the elbow; how many.
+#[inline(always)]
+#[allow(clippy::too_many_arguments)]
+fn elbows_after(
+    shoulder: &Shoulder,
+    point2: &[f64; 3],
+    elbow: &Elbow,
+    u: &Vector3<f64>,
+    shoulders: &[Angle],
+    seed2: f64,
+    failures: &mut Failures,
+    out: &mut [ArmBranch; 4],
+) -> usize {
+    let mut slot = 0;
+    for (first, q1) in shoulders.iter().enumerate() {
+        let x = rotate(&shoulder.axis, q1.cos(), -q1.sin(), u)
+            + (vector(&shoulder.point) - vector(point2));
+        let mut elbows = [ElbowBranch {
+            q2: *q1,
+            q3: *q1,
+            sum: (1.0, 0.0),
+        }; 2];
+        let n = elbow.solve(&x, seed2, failures, &mut elbows);
+        for (second, e) in elbows[..n].iter().enumerate() {
+            out[slot] = ArmBranch {
+                q: [*q1, e.q2, e.q3],
+                sum: e.sum,
+                index: [first as u8, second as u8],
+            };
+            slot += 1;
+        }
+    }
+    slot
+}
+
 impl Position {
+    /// For parallel axes 2 and 3 with the point at `target` within [`SHOULDER_NEARLY_SINGULAR`]
+    /// of where joint 1 cannot move it (the wrist centre on axis 1): that distance r. Joint 1 is
+    /// then all but free: turning it by δ from a solution moves the point by about r·δ, and the
+    /// value the solver computes carries rounding / r of error, so the limits of the joints after
+    /// it may block that value though a value within [`SHOULDER_NEARLY_FREE`] / r of it fits.
+    #[cold]
+    pub fn nearly_free_first(&self, target: &Vector3<f64>) -> Option<f64> {
+        let Position::Parallel { shoulder, .. } = self else {
+            return None;
+        };
+        let u = target - vector(&shoulder.point);
+        let along1 = dot(&shoulder.axis, &u);
+        let a = dot(&shoulder.normal, &u) - scale(shoulder.dot, along1);
+        let b = dot(&shoulder.cross, &u);
+        let d = shoulder.height - scale(shoulder.dot, along1);
+        let r = math::sqrt(a * a + b * b).max(d.abs());
+        (r <= SHOULDER_NEARLY_SINGULAR).then_some(r)
+    }
+
+    /// The arm branches with joint 1 at `q1` for parallel axes 2 and 3 (0 for other positions),
+    /// where [`nearly_free_first`](Self::nearly_free_first) holds.
+    #[cold]
+    pub fn solve_with_first(
+        &self,
+        target: &Vector3<f64>,
+        q1: f64,
+        seed2: f64,
+        failures: &mut Failures,
+        out: &mut [ArmBranch; 4],
+    ) -> usize {
+        let Position::Parallel {
+            shoulder,
+            point2,
+            elbow,
+        } = self
+        else {
+            return 0;
+        };
+        let u = target - vector(&shoulder.point);
+        elbows_after(
+            shoulder,
+            point2,
+            elbow,
+            &u,
+            &[Angle::kept(q1)],
+            seed2,
+            failures,
+            out,
+        )
+    }
+
     /// Every arm branch that puts the point at `target` (up to 4), `seed` supplying joints kept
     /// at singularities.
     #[inline(always)]
@@ -369,26 +492,16 @@ impl Position {
                 let u = target - vector(&shoulder.point);
                 let mut shoulders = [Angle::kept(0.0); 2];
                 let count = shoulder.solve(&u, seed[0], &mut shoulders)?;
-                let mut slot = 0;
-                for (first, q1) in shoulders[..count].iter().enumerate() {
-                    let x = rotate(&shoulder.axis, q1.cos(), -q1.sin(), &u)
-                        + (vector(&shoulder.point) - vector(point2));
-                    let mut elbows = [ElbowBranch {
-                        q2: *q1,
-                        q3: *q1,
-                        sum: (1.0, 0.0),
-                    }; 2];
-                    let n = elbow.solve(&x, seed[1], failures, &mut elbows);
-                    for (second, e) in elbows[..n].iter().enumerate() {
-                        out[slot] = ArmBranch {
-                            q: [*q1, e.q2, e.q3],
-                            sum: e.sum,
-                            index: [first as u8, second as u8],
-                        };
-                        slot += 1;
-                    }
-                }
-                Ok(slot)
+                Ok(elbows_after(
+                    shoulder,
+                    point2,
+                    elbow,
+                    &u,
+                    &shoulders[..count],
+                    seed[1],
+                    failures,
+                    out,
+                ))
             }
             Position::Intersecting {
                 centre,
@@ -735,12 +848,14 @@ impl Wrist {
         count
     }
 
-    /// At the singularity (axis 6 turned onto ω4's line, `target` as for [`solve`](Self::solve)):
-    /// the sign s with which joints 4 and 6 trade (the pose fixes q4 + s·q6); `None` elsewhere.
+    /// At or near the singularity (axis 6 turned onto ω4's line within
+    /// [`WRIST_NEARLY_FREE_SINE`], `target` as for [`solve`](Self::solve)): the sign s with which
+    /// joints 4 and 6 trade (the pose fixes q4 + s·q6, up to the sine of the angle of the axes
+    /// times the trade) and that sine; `None` elsewhere.
     #[cold]
-    pub fn free_sign(&self, target: &Vector3<f64>) -> Option<f64> {
-        let singular = perpendicular(&self.axis4, target).norm() < WRIST_SINGULAR_SINE;
-        singular.then(|| dot(&self.axis4, target).signum())
+    pub fn free_sign(&self, target: &Vector3<f64>) -> Option<(f64, f64)> {
+        let sine = perpendicular(&self.axis4, target).norm();
+        (sine < WRIST_NEARLY_FREE_SINE).then(|| (dot(&self.axis4, target).signum(), sine))
     }
 
     /// ω5 · R4ᵀ t = 0 (subproblem 4 with D = 0: its two solutions half a turn apart, exact from
@@ -904,14 +1019,15 @@ impl ParallelWrist {
         rotate(&self.axis5, q5.cos(), -q5.sin(), &vector(&self.normal))
     }
 
-    /// At `q5` where joint 6 is free (axes 4 and 6 in line, see [`WRIST_FREE_SINE`]): the sign s
-    /// with which it trades against the spin (the pose fixes spin + s·q6); `None` elsewhere.
+    /// At `q5` where joint 6 is free or nearly so (axes 4 and 6 in line within
+    /// [`WRIST_NEARLY_FREE_SINE`]): the sign s with which it trades against the spin (the pose
+    /// fixes spin + s·q6, up to the sine of the angle of the axes times the trade) and that sine;
+    /// `None` elsewhere.
     #[cold]
-    pub fn free_sign(&self, q5: &Angle) -> Option<f64> {
+    pub fn free_sign(&self, q5: &Angle) -> Option<(f64, f64)> {
         let goal = self.goal(q5);
-        let free =
-            perpendicular(&self.axis6, &goal).norm_squared() < WRIST_FREE_SINE * WRIST_FREE_SINE;
-        free.then(|| dot(&self.axis6, &goal).signum())
+        let sine = perpendicular(&self.axis6, &goal).norm();
+        (sine < WRIST_NEARLY_FREE_SINE).then(|| (dot(&self.axis6, &goal).signum(), sine))
     }
 
     /// (angle, cos, sin) of q2 + q3 + q4 (with the parallel signs) from `y = R234 v`.

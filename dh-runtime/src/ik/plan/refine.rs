@@ -1,0 +1,123 @@
+//! Gauss–Newton steps on the free joints of a solution after some joints were moved onto their
+//! limits ([`LIMIT_SNAP`](super::LIMIT_SNAP)): near a singularity a joint that is exactly at its
+//! limit comes out of the closed form up to √(rounding) beyond it, and the joints after it in the
+//! plan were solved for that value, so moving it alone onto the limit misses the pose by its lever
+//! arm times the move. The other joints follow it here; nothing allocates (cold path).
+
+use nalgebra::{Matrix3, Matrix6, Vector3, Vector6};
+
+use crate::trig;
+
+/// Most Gauss–Newton steps: the start is within √(rounding) of a root, and each step squares the
+/// error (up to the difference quotients' relative error, ≈ [`STEP`]).
+const STEPS: usize = 8;
+
+/// The forward-difference step of the Jacobian (radians or metres).
+const STEP: f64 = 1e-7;
+
+/// Damping of the normal equations, relative to their largest diagonal entry: keeps them
+/// solvable at the singularity (where the free joints' Jacobian loses rank) without biasing a
+/// well-conditioned step.
+const DAMPING: f64 = 1e-14;
+
+/// The pose error `[t* − t; ω]` of `(rotation, translation)` against the target, ω the small
+/// rotation vector of R*·Rᵀ (both in the base frame).
+#[inline]
+fn error(
+    (rotation, translation): (Matrix3<f64>, Vector3<f64>),
+    target_rotation: &Matrix3<f64>,
+    target_translation: &Vector3<f64>,
+) -> Vector6<f64> {
+    let position = target_translation - translation;
+    let relative = target_rotation * rotation.transpose();
+    let angle = 0.5
+        * Vector3::new(
+            relative[(2, 1)] - relative[(1, 2)],
+            relative[(0, 2)] - relative[(2, 0)],
+            relative[(1, 0)] - relative[(0, 1)],
+        );
+    Vector6::new(
+        position.x, position.y, position.z, angle.x, angle.y, angle.z,
+    )
+}
+
+/// Joint `j` of `q` moved to `value`, with its `(sin, cos)` (a prismatic joint has none to move).
+#[inline]
+fn set(
+    prismatic: &[bool; 6],
+    j: usize,
+    value: f64,
+    q: &mut [f64; 6],
+    sin_cos: &mut [(f64, f64); 6],
+) {
+    q[j] = value;
+    if !prismatic[j] {
+        sin_cos[j] = trig::sin_cos(value);
+    }
+}
+
+/// Moves the joints of `q` that `held` does not hold (with their `sin_cos`) by Gauss–Newton steps
+/// on `verify`'s forward kinematics towards the pose `(target_rotation, target_translation)`,
+/// stopping once the squared position and angle errors are both at most `tolerance2`; whether
+/// they are. The held joints keep their values; the caller checks the limits of the others.
+#[cold]
+#[allow(clippy::too_many_arguments)]
+pub fn follow_held_joints<F>(
+    verify: &F,
+    target_rotation: &Matrix3<f64>,
+    target_translation: &Vector3<f64>,
+    prismatic: &[bool; 6],
+    held: &[bool; 6],
+    tolerance2: f64,
+    q: &mut [f64; 6],
+    sin_cos: &mut [(f64, f64); 6],
+) -> bool
+where
+    F: Fn(&[(f64, f64); 6], &[f64; 6]) -> (Matrix3<f64>, Vector3<f64>),
+{
+    let within = |e: &Vector6<f64>| {
+        e.fixed_rows::<3>(0).norm_squared() <= tolerance2
+            && e.fixed_rows::<3>(3).norm_squared() <= tolerance2
+    };
+    let mut e = error(verify(sin_cos, q), target_rotation, target_translation);
+    for _ in 0..STEPS {
+        if within(&e) {
+            return true;
+        }
+        if !e.iter().all(|v| v.is_finite()) {
+            return false;
+        }
+        // The Jacobian of the error in the free joints (held columns stay zero).
+        let mut jacobian = Matrix6::zeros();
+        for j in (0..6).filter(|&j| !held[j]) {
+            let (mut moved, mut moved_sin_cos) = (*q, *sin_cos);
+            set(prismatic, j, q[j] + STEP, &mut moved, &mut moved_sin_cos);
+            let shifted = error(
+                verify(&moved_sin_cos, &moved),
+                target_rotation,
+                target_translation,
+            );
+            jacobian.set_column(j, &((shifted - e) / STEP));
+        }
+        // e + J Δ = 0 in the least-squares sense: (JᵀJ + μI) Δ = −Jᵀe.
+        let mut normal = jacobian.transpose() * jacobian;
+        let scale = normal.diagonal().max();
+        // NaN-failing: a NaN scale stops the steps too.
+        let solvable = scale > 0.0;
+        if !solvable {
+            return false;
+        }
+        for j in 0..6 {
+            normal[(j, j)] += DAMPING * scale + if held[j] { scale } else { 0.0 };
+        }
+        let Some(cholesky) = normal.cholesky() else {
+            return false;
+        };
+        let step = cholesky.solve(&(-(jacobian.transpose() * e)));
+        for j in (0..6).filter(|&j| !held[j]) {
+            set(prismatic, j, q[j] + step[j], q, sin_cos);
+        }
+        e = error(verify(sin_cos, q), target_rotation, target_translation);
+    }
+    within(&e)
+}
