@@ -14,11 +14,16 @@
 //! within the limits ([`LIMIT_TOLERANCE`]) and reproduce the pose within [`POSE_TOLERANCE`], or a
 //! typed error whose numbers are not NaN; a pose reached by forward kinematics of joints within
 //! the limits has at least one solution when the robot's IK is closed-form.
+//!
+//! Cost (for campaigns of 10⁷ inputs, some 6 000 a second without a sanitizer): one robot per
+//! input; the singular-surface search scans 48 points of det J on the stack and bisects only the
+//! sign change nearest the joint; a numeric robot's 32-descent `inverse` runs only on inputs
+//! whose seed is [`Seed::Source`] (its single-descent `inverse_nearest` on all).
 
 use std::sync::OnceLock;
 
 use arbitrary::Arbitrary;
-use dh_runtime::nalgebra::{DMatrix, Isometry3, Quaternion, Translation3, UnitQuaternion};
+use dh_runtime::nalgebra::{Isometry3, Matrix6, Quaternion, Translation3, UnitQuaternion, Vector6};
 use dh_runtime::{IkError, IkMode};
 use robots::registry::{self, Robot, RobotError};
 
@@ -107,91 +112,107 @@ fn joints_from(robot: &dyn Robot, fractions: &[u16; 7]) -> Vec<f64> {
 }
 
 /// A measure of the Jacobian's rank loss at `q` that is zero exactly on a singular surface:
-/// det J for a square Jacobian (it changes sign across the surface), det J Jᵀ otherwise.
+/// det J for a square Jacobian (it changes sign across the surface), det J Jᵀ otherwise. On the
+/// stack: the search below takes it some 90 times per input.
 fn singularity_measure(robot: &dyn Robot, q: &[f64]) -> f64 {
-    let jacobian: DMatrix<f64> = robot.chain().jacobian(q).expect("one value per joint");
-    if jacobian.ncols() == 6 {
-        jacobian.determinant()
+    let mut columns = [Vector6::zeros(); 7];
+    let columns = &mut columns[..q.len()];
+    robot
+        .chain()
+        .jacobian_into(q, columns)
+        .expect("one value and one column per joint");
+    if columns.len() == 6 {
+        Matrix6::from_columns(columns).determinant()
     } else {
-        (&jacobian * jacobian.transpose()).determinant()
+        columns
+            .iter()
+            .fold(Matrix6::zeros(), |sum, c| sum + c * c.transpose())
+            .determinant()
     }
 }
 
 /// `q` with joint `joint` moved to the singular value nearest its current value along the joint's
-/// range, if the range holds one: a sign change of the measure bisected to the last bit, or (for
-/// a measure that only touches zero) the smallest |measure| on the scan, refined by golden section.
+/// range, if the scan of the range finds one: the nearest sign change of the measure bisected to
+/// the last bit, or (for a measure that only touches zero) the smallest |measure| on the scan,
+/// refined by golden section.
 fn onto_singular_surface(robot: &dyn Robot, q: &[f64], joint: usize) -> Option<Vec<f64>> {
-    const SCAN: usize = 96;
+    const SCAN: usize = 48;
     let (lower, upper) = range(robot, joint);
-    let at = |value: f64| {
-        let mut moved = q.to_vec();
+    let mut moved = q.to_vec();
+    let mut at = |value: f64| {
         moved[joint] = value;
         singularity_measure(robot, &moved)
     };
-    let values: Vec<f64> = (0..=SCAN)
-        .map(|k| lower + (upper - lower) * k as f64 / SCAN as f64)
-        .collect();
-    let measures: Vec<f64> = values.iter().map(|&v| at(v)).collect();
+    let values: [f64; SCAN + 1] =
+        std::array::from_fn(|k| lower + (upper - lower) * k as f64 / SCAN as f64);
+    let measures: [f64; SCAN + 1] = std::array::from_fn(|k| at(values[k]));
     let scale = measures.iter().fold(0.0f64, |m, v| m.max(v.abs()));
-    let mut singular: Vec<f64> = Vec::new();
-    for k in 0..SCAN {
-        let (a, b) = (measures[k], measures[k + 1]);
-        if a == 0.0 {
-            singular.push(values[k]);
-        } else if a.signum() != b.signum() && b != 0.0 {
-            let (mut low, mut high, mut low_sign) = (values[k], values[k + 1], a.signum());
-            for _ in 0..80 {
+    // The bracket of a sign change (or an exact zero) nearest the joint's value.
+    let distance = |k: usize| (0.5 * (values[k] + values[k + 1]) - q[joint]).abs();
+    let nearest = (0..SCAN)
+        .filter(|&k| {
+            let (a, b) = (measures[k], measures[k + 1]);
+            a == 0.0 || b == 0.0 || a.signum() != b.signum()
+        })
+        .min_by(|&a, &b| distance(a).total_cmp(&distance(b)));
+    let singular = if let Some(k) = nearest {
+        let (mut low, mut high, low_sign) = (values[k], values[k + 1], measures[k].signum());
+        if measures[k] == 0.0 {
+            low
+        } else if measures[k + 1] == 0.0 {
+            high
+        } else {
+            loop {
                 let middle = 0.5 * (low + high);
                 if middle <= low || middle >= high {
-                    break;
+                    break 0.5 * (low + high);
                 }
                 let m = at(middle);
                 if m == 0.0 {
-                    (low, high) = (middle, middle);
-                    break;
+                    break middle;
                 }
                 if m.signum() == low_sign {
                     low = middle;
-                    low_sign = m.signum();
                 } else {
                     high = middle;
                 }
             }
-            singular.push(0.5 * (low + high));
         }
-    }
-    if singular.is_empty() && scale > 0.0 {
+    } else {
         // No sign change: a touching zero, if the smallest |measure| is small against the largest.
-        let k = (0..=SCAN)
-            .min_by(|&a, &b| measures[a].abs().total_cmp(&measures[b].abs()))
-            .expect("a non-empty scan");
-        if measures[k].abs() < 1e-3 * scale {
-            let (mut a, mut b) = (values[k.saturating_sub(1)], values[(k + 1).min(SCAN)]);
-            let ratio = 0.5 * (5f64.sqrt() - 1.0);
-            for _ in 0..100 {
-                let (c, d) = (b - ratio * (b - a), a + ratio * (b - a));
-                if at(c).abs() < at(d).abs() {
-                    b = d;
-                } else {
-                    a = c;
-                }
-            }
-            singular.push(0.5 * (a + b));
+        let k = (0..=SCAN).min_by(|&a, &b| measures[a].abs().total_cmp(&measures[b].abs()))?;
+        let touching = scale > 0.0 && measures[k].abs() < 1e-3 * scale;
+        if !touching {
+            return None;
         }
-    }
-    // The singular value nearest the joint's current one.
-    let nearest = singular
-        .into_iter()
-        .min_by(|a, b| (a - q[joint]).abs().total_cmp(&(b - q[joint]).abs()))?;
+        let (mut a, mut b) = (values[k.saturating_sub(1)], values[(k + 1).min(SCAN)]);
+        let ratio = 0.5 * (5f64.sqrt() - 1.0);
+        // |measure| grows quadratically off a touching zero: rounding hides it within about
+        // √ε of the zero, which 60 steps of 0.618 from a scan interval reach.
+        let (mut c, mut d) = (b - ratio * (b - a), a + ratio * (b - a));
+        let (mut fc, mut fd) = (at(c).abs(), at(d).abs());
+        for _ in 0..60 {
+            if fc < fd {
+                (b, d, fd) = (d, c, fc);
+                c = b - ratio * (b - a);
+                fc = at(c).abs();
+            } else {
+                (a, c, fc) = (c, d, fd);
+                d = a + ratio * (b - a);
+                fd = at(d).abs();
+            }
+        }
+        0.5 * (a + b)
+    };
     let mut moved = q.to_vec();
-    moved[joint] = nearest;
+    moved[joint] = singular;
     Some(moved)
 }
 
 impl PoseSource {
     /// The pose, and the joints it came from when forward kinematics of joints within the limits
     /// made it (so that it is reachable).
-    fn build(&self, robot: &dyn Robot) -> (Isometry3<f64>, Option<Vec<f64>>) {
+    pub fn build(&self, robot: &dyn Robot) -> (Isometry3<f64>, Option<Vec<f64>>) {
         let forward = |q: &[f64]| robot.forward(q).expect("finite joints of the right count");
         match self {
             PoseSource::Joints(fractions) => {
@@ -245,10 +266,36 @@ pub fn inverse(input: &Input) {
     let robot = robots[usize::from(input.robot) % robots.len()].as_ref();
     let (pose, source) = input.pose.build(robot);
     let closed = robot.description().ik == IkMode::Closed;
-    match robot.inverse(&pose) {
+    // A numeric solver's `inverse` is 32 descents from fixed seeds, ten times a closed form's
+    // cost: it runs on the inputs whose `inverse_nearest` seed is the source (a third of them,
+    // the fuzzer choosing which), the single descent of `inverse_nearest` on every input.
+    if closed || matches!(input.seed, Seed::Source) {
+        every_solution(robot, &pose, source.as_deref(), closed);
+    }
+    let origin = source.clone().unwrap_or_else(|| vec![0.0; robot.dof()]);
+    let seed: Vec<f64> = match &input.seed {
+        Seed::Source => origin,
+        Seed::Offset(offset) => origin
+            .iter()
+            .zip(offset)
+            .map(|(q, o)| q + f64::from(*o) / 64.0)
+            .collect(),
+        Seed::Raw(values) => values[..robot.dof()].to_vec(),
+    };
+    let mut out = vec![0.0; robot.dof()];
+    match robot.inverse_nearest(&pose, &seed, &mut out) {
+        Ok(()) => check_solution(robot, &out, &pose, "inverse_nearest"),
+        Err(error) => check_error(&error),
+    }
+}
+
+/// `inverse` of `pose`: every solution checked; a closed form must solve a pose reached from
+/// `source`, joints within the limits.
+fn every_solution(robot: &dyn Robot, pose: &Isometry3<f64>, source: Option<&[f64]>, closed: bool) {
+    match robot.inverse(pose) {
         Ok(solutions) => {
             for q in &solutions {
-                check_solution(robot, q, &pose, "inverse");
+                check_solution(robot, q, pose, "inverse");
             }
             if closed && source.is_some() {
                 assert!(
@@ -267,21 +314,6 @@ pub fn inverse(input: &Input) {
                 robot.name()
             );
         }
-    }
-    let origin = source.clone().unwrap_or_else(|| vec![0.0; robot.dof()]);
-    let seed: Vec<f64> = match &input.seed {
-        Seed::Source => origin,
-        Seed::Offset(offset) => origin
-            .iter()
-            .zip(offset)
-            .map(|(q, o)| q + f64::from(*o) / 64.0)
-            .collect(),
-        Seed::Raw(values) => values[..robot.dof()].to_vec(),
-    };
-    let mut out = vec![0.0; robot.dof()];
-    match robot.inverse_nearest(&pose, &seed, &mut out) {
-        Ok(()) => check_solution(robot, &out, &pose, "inverse_nearest"),
-        Err(error) => check_error(&error),
     }
 }
 
