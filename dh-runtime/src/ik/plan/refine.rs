@@ -9,16 +9,20 @@ use nalgebra::{Matrix3, Matrix6, Vector3, Vector6};
 use crate::trig;
 
 /// Most Gauss–Newton steps: the start is within √(rounding) of a root, and each step squares the
-/// error (up to the difference quotients' relative error, ≈ [`STEP`]).
+/// error (up to the difference quotients' relative error, ≈ [`STEP`]²), or at a singularity,
+/// where the error is quadratic in a joint, quarters it.
 const STEPS: usize = 8;
 
-/// The forward-difference step of the Jacobian (radians or metres).
-const STEP: f64 = 1e-7;
+/// The central-difference step of the Jacobian (radians or metres).
+const STEP: f64 = 1e-6;
 
 /// Damping of the normal equations, relative to their largest diagonal entry: keeps them
 /// solvable at the singularity (where the free joints' Jacobian loses rank) without biasing a
 /// well-conditioned step.
 const DAMPING: f64 = 1e-14;
+
+/// Joint values, their `(sin, cos)`, and the pose error there.
+type Candidate = ([f64; 6], [(f64, f64); 6], Vector6<f64>);
 
 /// The pose error `[t* − t; ω]` of `(rotation, translation)` against the target, ω the small
 /// rotation vector of R*·Rᵀ (both in the base frame).
@@ -59,7 +63,8 @@ fn set(
 /// Moves the joints of `q` that `held` does not hold (with their `sin_cos`) by Gauss–Newton steps
 /// on `verify`'s forward kinematics towards the pose `(target_rotation, target_translation)`,
 /// stopping once the squared position and angle errors are both at most `tolerance2`; whether
-/// they are. The held joints keep their values; the caller checks the limits of the others.
+/// they are. The held joints keep their values; the caller checks the limits of the others and
+/// the error by its own measure.
 #[cold]
 #[allow(clippy::too_many_arguments)]
 pub fn follow_held_joints<F>(
@@ -87,17 +92,20 @@ where
         if !e.iter().all(|v| v.is_finite()) {
             return false;
         }
-        // The Jacobian of the error in the free joints (held columns stay zero).
+        // The Jacobian of the error in the free joints (held columns stay zero), by central
+        // differences: exact for an error quadratic in a joint, as it is across a singularity.
         let mut jacobian = Matrix6::zeros();
         for j in (0..6).filter(|&j| !held[j]) {
-            let (mut moved, mut moved_sin_cos) = (*q, *sin_cos);
-            set(prismatic, j, q[j] + STEP, &mut moved, &mut moved_sin_cos);
-            let shifted = error(
-                verify(&moved_sin_cos, &moved),
-                target_rotation,
-                target_translation,
-            );
-            jacobian.set_column(j, &((shifted - e) / STEP));
+            let at = |value: f64| {
+                let (mut moved, mut moved_sin_cos) = (*q, *sin_cos);
+                set(prismatic, j, value, &mut moved, &mut moved_sin_cos);
+                error(
+                    verify(&moved_sin_cos, &moved),
+                    target_rotation,
+                    target_translation,
+                )
+            };
+            jacobian.set_column(j, &((at(q[j] + STEP) - at(q[j] - STEP)) / (2.0 * STEP)));
         }
         // e + J Δ = 0 in the least-squares sense: (JᵀJ + μI) Δ = −Jᵀe.
         let mut normal = jacobian.transpose() * jacobian;
@@ -114,10 +122,38 @@ where
             return false;
         };
         let step = cholesky.solve(&(-(jacobian.transpose() * e)));
-        for j in (0..6).filter(|&j| !held[j]) {
-            set(prismatic, j, q[j] + step[j], q, sin_cos);
+        // The full step, or a fraction of it if that lowers the error more (a step along a
+        // direction the Jacobian nearly loses overshoots).
+        let mut best: Option<Candidate> = None;
+        for fraction in [1.0, 0.5, 0.25, 0.125] {
+            let (mut moved, mut moved_sin_cos) = (*q, *sin_cos);
+            for j in (0..6).filter(|&j| !held[j]) {
+                set(
+                    prismatic,
+                    j,
+                    q[j] + fraction * step[j],
+                    &mut moved,
+                    &mut moved_sin_cos,
+                );
+            }
+            let moved_error = error(
+                verify(&moved_sin_cos, &moved),
+                target_rotation,
+                target_translation,
+            );
+            let lower = best
+                .as_ref()
+                .map_or(e.norm_squared(), |(_, _, b)| b.norm_squared());
+            if moved_error.norm_squared() < lower {
+                best = Some((moved, moved_sin_cos, moved_error));
+            } else if best.is_some() {
+                break;
+            }
         }
-        e = error(verify(sin_cos, q), target_rotation, target_translation);
+        let Some((moved, moved_sin_cos, moved_error)) = best else {
+            return within(&e);
+        };
+        (*q, *sin_cos, e) = (moved, moved_sin_cos, moved_error);
     }
     within(&e)
 }

@@ -25,6 +25,12 @@ pub const LIMIT_SNAP: f64 = 1e-7;
 /// its limit ([`LIMIT_SNAP`]): tighter than an unmoved solution's, the move being a correction.
 pub const SNAPPED_TOLERANCE: f64 = 1e-10;
 
+/// What the Gauss–Newton steps after a snap or of a polish aim at (metres and radians): a tenth
+/// of [`SNAPPED_TOLERANCE`], so that a solution kept is not within it only by the measure this
+/// sink takes of the error (another measure, say the quaternion angle, can differ in the last
+/// bits).
+const SNAP_AIM: f64 = 0.1 * SNAPPED_TOLERANCE;
+
 /// Which solutions of a branch are wanted.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Mode {
@@ -199,28 +205,33 @@ where
             let (position2, angle2) = self.miss(q, sin_cos);
             position2 <= tolerance2 && angle2 <= tolerance2
         };
-        if reproduces(q, sin_cos) {
+        let aim2 = SNAP_AIM * SNAP_AIM;
+        let (position2, angle2) = self.miss(q, sin_cos);
+        if position2 <= aim2 && angle2 <= aim2 {
             return true;
         }
         // The joints solved after a moved one were solved for its unmoved value: they follow it.
         let (mut followed, mut followed_sin_cos) = (*q, *sin_cos);
-        if follow_held_joints(
+        follow_held_joints(
             &self.verify,
             &self.rotation,
             &self.translation,
             self.prismatic,
             &moved,
-            tolerance2,
+            aim2,
             &mut followed,
             &mut followed_sin_cos,
-        ) && reproduces(&followed, &followed_sin_cos)
-        {
+        );
+        if reproduces(&followed, &followed_sin_cos) {
             let followed_ranges: [(f64, usize); 6] =
                 core::array::from_fn(|j| self.range(j, followed[j]));
             if followed_ranges.iter().all(|&(_, count)| count > 0) {
                 (*q, *sin_cos, *ranges) = (followed, followed_sin_cos, followed_ranges);
                 return true;
             }
+        }
+        if reproduces(q, sin_cos) {
+            return true;
         }
         // Then reported as the limit it is, at the value the solver found.
         *q = original;
@@ -295,19 +306,18 @@ where
         }
         let tolerance2 = SNAPPED_TOLERANCE * SNAPPED_TOLERANCE;
         let (mut polished, mut polished_sin_cos) = (*q, *sin_cos);
-        let reproduces = follow_held_joints(
+        follow_held_joints(
             &self.verify,
             &self.rotation,
             &self.translation,
             self.prismatic,
             &[false; 6],
-            tolerance2,
+            SNAP_AIM * SNAP_AIM,
             &mut polished,
             &mut polished_sin_cos,
-        ) && {
-            let (p2, a2) = self.miss(&polished, &polished_sin_cos);
-            p2 <= tolerance2 && a2 <= tolerance2
-        };
+        );
+        let (p2, a2) = self.miss(&polished, &polished_sin_cos);
+        let reproduces = p2 <= tolerance2 && a2 <= tolerance2;
         let polished_ranges: [(f64, usize); 6] =
             core::array::from_fn(|j| self.range(j, polished[j]));
         if !reproduces || polished_ranges.iter().any(|&(_, count)| count == 0) {
