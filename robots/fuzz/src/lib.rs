@@ -290,27 +290,52 @@ pub fn inverse(input: &Input) {
 }
 
 /// `inverse` of `pose`: every solution checked; a closed form must solve a pose reached from
-/// `source`, joints within the limits.
+/// `source`, joints within the limits. A redundant arm's `inverse` holds its free joint at the
+/// reference value, where a reachable pose may have no solution: it must solve the pose with the
+/// free joint at the source's own value (`inverse_at`).
 fn every_solution(robot: &dyn Robot, pose: &Isometry3<f64>, source: Option<&[f64]>, closed: bool) {
-    match robot.inverse(pose) {
+    let redundancy = robot.redundancy();
+    let must_solve = closed && source.is_some() && redundancy.is_none();
+    solved_or_refused(
+        robot,
+        "inverse",
+        robot.inverse(pose),
+        pose,
+        source,
+        must_solve,
+    );
+    if let (Some(redundancy), Some(source)) = (redundancy, source) {
+        let at = robot.inverse_at(pose, source[redundancy.joint]);
+        solved_or_refused(robot, "inverse_at", at, pose, Some(source), true);
+    }
+}
+
+/// Checks every solution of `result`; with `must_solve`, that there is one.
+fn solved_or_refused(
+    robot: &dyn Robot,
+    what: &str,
+    result: Result<Vec<Vec<f64>>, RobotError>,
+    pose: &Isometry3<f64>,
+    source: Option<&[f64]>,
+    must_solve: bool,
+) {
+    match result {
         Ok(solutions) => {
             for q in &solutions {
-                check_solution(robot, q, pose, "inverse");
+                check_solution(robot, q, pose, what);
             }
-            if closed && source.is_some() {
-                assert!(
-                    !solutions.is_empty(),
-                    "{}: no solution of a reachable pose",
-                    robot.name()
-                );
-            }
+            assert!(
+                !(must_solve && solutions.is_empty()),
+                "{} {what}: no solution of a reachable pose",
+                robot.name()
+            );
         }
         Err(error) => {
             check_error(&error);
             assert!(
-                !(closed && source.is_some()),
-                "{}: a pose reached from joints within the limits ({source:?}) has no solution: \
-                 {error}",
+                !must_solve,
+                "{} {what}: a pose reached from joints within the limits ({source:?}) has no \
+                 solution: {error}",
                 robot.name()
             );
         }
