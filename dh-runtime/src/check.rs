@@ -31,6 +31,7 @@ use core::fmt;
 use core::ops::Deref;
 
 use crate::chain::JointCountMismatch;
+use crate::math;
 use crate::pose::pose_error;
 use crate::rng::SplitMix64;
 use crate::{Chain, ForwardKinematics, IkError, InverseKinematics, RedundantInverseKinematics};
@@ -390,8 +391,8 @@ fn round_trip<const N: usize, K: InverseKinematics<N> + ?Sized>(
                 let (position, orientation) = pose_error(&chain.end_pose_unchecked(&n), &pose);
                 position <= ROUND_TRIP_TOLERANCE
                     && orientation <= ROUND_TRIP_TOLERANCE
-                    && squared_distance(&n, &near).sqrt()
-                        <= squared_distance(&q, &near).sqrt() + ROUND_TRIP_TOLERANCE
+                    && math::sqrt(squared_distance(&n, &near))
+                        <= math::sqrt(squared_distance(&q, &near)) + ROUND_TRIP_TOLERANCE
             } else {
                 max_difference(&n, &expected_nearest) <= ROUND_TRIP_TOLERANCE
             }
