@@ -69,5 +69,5 @@ pub mod __private {
     };
     pub use crate::math::{atan2, sqrt};
     pub use crate::pose::validate;
-    pub use crate::trig::sin_cos;
+    pub use crate::trig::{sin_cos, sin_cos_array};
 }

@@ -1,8 +1,9 @@
 //! A tiny interpreter for the straight-line code the macro emits, so that the self-check runs the
 //! emitted tokens themselves, not only the graph they were printed from.
 //!
-//! It understands exactly the emitted subset — `let` of a value or of a `(sin, cos)` pair (from
-//! `::dh_runtime::__private::sin_cos(x)`, std's `.sin_cos()`, or the input `sin_cos[i]`), `f64`
+//! It understands exactly the emitted subset — `let` of a value, of a `(sin, cos)` pair (from
+//! `::dh_runtime::__private::sin_cos(x)`, std's `.sin_cos()`, or the input `sin_cos[i]`) or of an
+//! array of pairs (from `::dh_runtime::__private::sin_cos_array([x, ..])`), `f64`
 //! literals, names, `q[i]`, `+ - *`, unary `-`, parentheses, the `.0` / `.1` of a `sin_cos`, std's
 //! `.sin()`, `.cos()` — and the assembly of a function's result: `(Matrix3::new(..),
 //! Vector3::new(..))` or an array of `Self::isometry(Matrix3::new(..), Vector3::new(..))`, all
@@ -356,7 +357,59 @@ impl Compiler {
                     self.names.insert(name.ident.to_string(), register);
                 }
             }
+            syn::Pat::Slice(pairs) => self.sin_cos_array(pairs, &init.expr)?,
             _ => return Err(unsupported("an unexpected `let` pattern")),
+        }
+        Ok(())
+    }
+
+    /// `let [(s1, c1), (_, c2), ..] = ::dh_runtime::__private::sin_cos_array([x1, x2, ..]);`:
+    /// each pair is `trig::sin_cos` of its angle (what `sin_cos_array` returns, bit for bit).
+    fn sin_cos_array(&mut self, pairs: &syn::PatSlice, init: &syn::Expr) -> Result<(), String> {
+        let arguments = match init {
+            syn::Expr::Call(call) if call.args.len() == 1 && is_trig_sin_cos_array(&call.func) => {
+                match &call.args[0] {
+                    syn::Expr::Array(array) => &array.elems,
+                    _ => {
+                        return Err(unsupported(
+                            "a `sin_cos_array` argument that is not an array",
+                        ))
+                    }
+                }
+            }
+            _ => {
+                return Err(unsupported(
+                    "an array `let` that is not `sin_cos_array([..])`",
+                ))
+            }
+        };
+        if arguments.len() != pairs.elems.len() {
+            return Err(unsupported(
+                "a `sin_cos_array` pattern of another length than its array",
+            ));
+        }
+        for (pattern, argument) in pairs.elems.iter().zip(arguments) {
+            let syn::Pat::Tuple(pair) = pattern else {
+                return Err(unsupported(
+                    "a `sin_cos_array` element pattern that is not a pair",
+                ));
+            };
+            if pair.elems.len() != 2 {
+                return Err(unsupported(
+                    "a `sin_cos_array` element pattern that is not a pair",
+                ));
+            }
+            let x = self.expression(argument)?;
+            let sine = self.push(Op::RuntimeSinCos(x));
+            for (pattern, register) in pair.elems.iter().zip([sine, sine + 1]) {
+                match pattern {
+                    syn::Pat::Ident(name) => {
+                        self.names.insert(name.ident.to_string(), register);
+                    }
+                    syn::Pat::Wild(_) => {}
+                    _ => return Err(unsupported("a pair pattern that is not names or `_`")),
+                }
+            }
         }
         Ok(())
     }
@@ -469,6 +522,14 @@ fn literal_index(index: &syn::Expr, otherwise: &str) -> Result<usize, String> {
 /// Whether `function` is the path `::dh_runtime::__private::sin_cos`.
 fn is_trig_sin_cos(function: &syn::Expr) -> bool {
     is_path(function, &["dh_runtime", "__private", "sin_cos"], true)
+}
+
+fn is_trig_sin_cos_array(function: &syn::Expr) -> bool {
+    is_path(
+        function,
+        &["dh_runtime", "__private", "sin_cos_array"],
+        true,
+    )
 }
 
 #[cfg(test)]
