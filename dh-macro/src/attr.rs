@@ -10,8 +10,13 @@ use syn::punctuated::Punctuated;
 use syn::spanned::Spanned;
 use syn::{Data, DeriveInput, Expr, Fields, Lit, Meta, Token};
 
-/// The keys `#[dh(...)]` accepts.
+/// The keys `#[dh(...)]` accepts, each with a string value.
 const KEYS: &[&str] = &["file", "urdf", "base", "tip"];
+
+/// The flag that asks for the `GENERATED_SOURCE` constant: printing the generated code readably
+/// parses all of it with syn, which at the opt-level 0 proc-macros are built with costs more than
+/// the rest of the derive, so only robots that show their code pay for it.
+const GENERATED_SOURCE_FLAG: &str = "generated_source";
 
 /// What the attribute should look like, quoted in messages.
 const EXPECTED_ATTRIBUTE: &str = "expected `#[dh(file = \"robot.yaml\")]` or `#[dh(urdf = \"robot.urdf\", base = \"base_link\", tip = \"tool0\")]`";
@@ -36,6 +41,8 @@ pub struct DhAttr {
     pub file: syn::LitStr,
     /// What the file is.
     pub source: Source,
+    /// Whether the `generated_source` flag asks for the `GENERATED_SOURCE` constant.
+    pub generated_source: bool,
 }
 
 /// Checks that `input` is a plain unit struct and reads its `#[dh(...)]` attribute.
@@ -59,6 +66,7 @@ struct Keys {
     urdf: Option<(syn::Path, syn::LitStr)>,
     base: Option<(syn::Path, syn::LitStr)>,
     tip: Option<(syn::Path, syn::LitStr)>,
+    generated_source: bool,
 }
 
 /// Checks that the keys fit together: `file` or `urdf`, not both; `base` and `tip` only with `urdf`.
@@ -87,6 +95,7 @@ fn combine(keys: Keys, errors: &mut Errors) -> Option<DhAttr> {
         (Some((_, file)), None) => Some(DhAttr {
             file,
             source: Source::Yaml,
+            generated_source: keys.generated_source,
         }),
         (None, Some((_, file))) => Some(DhAttr {
             file,
@@ -94,6 +103,7 @@ fn combine(keys: Keys, errors: &mut Errors) -> Option<DhAttr> {
                 base: keys.base.map(|(_, literal)| literal),
                 tip: keys.tip.map(|(_, literal)| literal),
             },
+            generated_source: keys.generated_source,
         }),
         _ => None,
     }
@@ -189,6 +199,20 @@ fn read_attributes(input: &DeriveInput, errors: &mut Errors) -> Keys {
             ));
         }
         for item in &items {
+            if item.path().is_ident(GENERATED_SOURCE_FLAG) {
+                match item {
+                    Meta::Path(_) if keys.generated_source => errors.push(syn::Error::new_spanned(
+                        item,
+                        "`generated_source` is given twice; keep one",
+                    )),
+                    Meta::Path(_) => keys.generated_source = true,
+                    _ => errors.push(syn::Error::new_spanned(
+                        item,
+                        "`generated_source` is a flag without a value: write `generated_source`",
+                    )),
+                }
+                continue;
+            }
             match read_key(item) {
                 Ok((name, literal)) => {
                     let slot = match name {
@@ -236,7 +260,12 @@ fn read_key(item: &Meta) -> Result<(&'static str, syn::LitStr), syn::Error> {
             .get_ident()
             .map(ToString::to_string)
             .unwrap_or_else(|| render_tokens(key));
-        let message = match closest(&found, KEYS) {
+        let known: Vec<&str> = KEYS
+            .iter()
+            .copied()
+            .chain([GENERATED_SOURCE_FLAG])
+            .collect();
+        let message = match closest(&found, &known) {
             Some(close) => format!(
                 "unknown key `{found}` in `#[dh(...)]`; did you mean `{close}`? expected {}",
                 expected_keys()
@@ -280,13 +309,13 @@ fn read_key(item: &Meta) -> Result<(&'static str, syn::LitStr), syn::Error> {
     }
 }
 
-/// `` `file` `` or `` one of `a`, `b` ``.
+/// `` one of `a`, `b` or the flag `f` ``.
 fn expected_keys() -> String {
     let quoted: Vec<String> = KEYS.iter().map(|key| format!("`{key}`")).collect();
-    match quoted.as_slice() {
-        [one] => one.clone(),
-        many => format!("one of {}", many.join(", ")),
-    }
+    format!(
+        "one of {} or the flag `{GENERATED_SOURCE_FLAG}`",
+        quoted.join(", ")
+    )
 }
 
 /// `#[dh = "x"]` as the user wrote it, for messages.
@@ -370,9 +399,45 @@ mod tests {
         );
         let message = parse_str("#[dh(robot = \"a\")] struct A;").unwrap_err();
         assert!(
-            message.ends_with("expected one of `file`, `urdf`, `base`, `tip`"),
+            message.ends_with(
+                "expected one of `file`, `urdf`, `base`, `tip` or the flag `generated_source`"
+            ),
             "{message}"
         );
+    }
+
+    #[test]
+    fn reads_the_generated_source_flag() {
+        let read = |source: &str| parse(&syn::parse_str(source).unwrap());
+        assert!(
+            !read("#[dh(file = \"a\")] struct A;")
+                .ok()
+                .unwrap()
+                .generated_source
+        );
+        assert!(
+            read("#[dh(file = \"a\", generated_source)] struct A;")
+                .ok()
+                .unwrap()
+                .generated_source
+        );
+        for (source, expected) in [
+            (
+                "#[dh(file = \"a\", generated_source = true)] struct A;",
+                "a flag without a value",
+            ),
+            (
+                "#[dh(file = \"a\", generated_source, generated_source)] struct A;",
+                "given twice",
+            ),
+            (
+                "#[dh(file = \"a\", generated_sources)] struct A;",
+                "did you mean `generated_source`?",
+            ),
+        ] {
+            let message = parse_str(source).unwrap_err();
+            assert!(message.contains(expected), "{source}: {message}");
+        }
     }
 
     #[test]

@@ -42,10 +42,8 @@ fn try_derive(input: &syn::DeriveInput) -> Result<TokenStream, syn::Error> {
         ident,
         &attr.file.value(),
     );
-    // One parse of the generated code serves the self-check (which runs the function bodies
-    // found in it) and the readable source.
-    let mut items = codegen::parse(&forward.code).map_err(on_file)?;
-    self_check::run(description, &model, &items).map_err(on_file)?;
+    // The self-check reads the emitted bodies from the tokens themselves.
+    self_check::run(description, &model, &forward.code).map_err(on_file)?;
     let sin_cos_forward = functions.forward_parts_sin_cos.is_some();
     let inverse =
         ik::emit(description, ident, sin_cos_forward).map_err(|refusal| match refusal {
@@ -55,19 +53,28 @@ fn try_derive(input: &syn::DeriveInput) -> Result<TokenStream, syn::Error> {
             ik::Refusal::SelfCheck(message) => on_file(message),
         })?;
 
-    items
-        .items
-        .extend(codegen::parse(&inverse).map_err(on_file)?.items);
-    let source = codegen::readable_source(items);
+    // The readable source parses all the generated code with syn: only when it is asked for (the
+    // `generated_source` flag, or the dump directory).
+    let dump_dir = std::env::var_os(DUMP_DIR);
+    let mut source_const = TokenStream::new();
+    if attr.generated_source || dump_dir.is_some() {
+        let mut items = codegen::parse(&forward.code).map_err(on_file)?;
+        items
+            .items
+            .extend(codegen::parse(&inverse).map_err(on_file)?.items);
+        let source = codegen::readable_source(items);
+        if let Some(dir) = dump_dir {
+            dump(Path::new(&dir), ident, &source).map_err(on_file)?;
+        }
+        if attr.generated_source {
+            source_const = codegen::source_const(ident, &source);
+        }
+    }
     let code = forward.code;
     let executable = quote! {
         #code
         #inverse
     };
-    if let Some(dir) = std::env::var_os(DUMP_DIR) {
-        dump(Path::new(&dir), ident, &source).map_err(on_file)?;
-    }
-    let source_const = codegen::source_const(ident, &source);
     let reference = forward.reference;
     let path = loaded.path.to_string_lossy().into_owned();
     let dump_var = DUMP_DIR;

@@ -21,6 +21,12 @@ mod test_robots;
 /// chain of a URDF, `#[dh(urdf = "robot.urdf", base = "base_link", tip = "tool0")]` (imported exactly
 /// by `dh_runtime::urdf::import`; `base` defaults to the root link, `tip` to the only leaf).
 ///
+/// The flag `generated_source` (`#[dh(file = "robot.yaml", generated_source)]`) adds
+/// `GENERATED_SOURCE: &str`, the generated code as readable Rust (what `dh show ROBOT --format rust`
+/// prints for the built-in robots). It is off by default because printing the code parses all of
+/// it with syn, which at the opt-level 0 proc-macros are built with costs more than the rest of the
+/// derive; `DH_MACRO_DUMP=DIR` writes the same text to `DIR/<robot>.rs` without the flag.
+///
 /// Test harnesses that compile code in a scratch crate (trybuild) set `DH_MANIFEST_DIR` to the real
 /// crate's directory; it takes precedence for the crates cargo was asked to build (those with
 /// `CARGO_PRIMARY_PACKAGE`), never for their dependencies. Problems are compile errors on the

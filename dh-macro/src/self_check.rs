@@ -6,6 +6,7 @@
 
 pub(crate) mod interpret;
 mod inverse;
+mod syntax;
 
 pub use inverse::run as inverse;
 pub use inverse::run_redundant as inverse_redundant;
@@ -17,6 +18,7 @@ use dh_runtime::{chain, Chain, Description};
 use crate::symbolic::model::{Model, Reference};
 
 use interpret::Compiled;
+use proc_macro2::TokenStream;
 
 /// The emitted function bodies, parsed once: everything a generated forward-kinematics function
 /// computes, including the assembly of its entries into `Matrix3`, `Vector3` and `Isometry3`
@@ -31,31 +33,24 @@ struct Programs {
     forward_with_jacobian: Compiled,
 }
 
-/// The bodies of the functions of the items' `impl` blocks, by name.
-struct Bodies<'a> {
-    functions: Vec<(String, &'a syn::Block)>,
+/// The bodies of the functions of the items' `impl` blocks, by name, as emitted (read only when
+/// checked).
+struct Bodies {
+    functions: Vec<(String, TokenStream)>,
 }
 
-impl<'a> Bodies<'a> {
-    fn find(items: &'a syn::File) -> Self {
-        let mut functions = Vec::new();
-        for item in &items.items {
-            if let syn::Item::Impl(block) = item {
-                for inner in &block.items {
-                    if let syn::ImplItem::Fn(function) = inner {
-                        functions.push((function.sig.ident.to_string(), &function.block));
-                    }
-                }
-            }
+impl Bodies {
+    fn find(items: &TokenStream) -> Self {
+        Bodies {
+            functions: syntax::functions(items),
         }
-        Bodies { functions }
     }
 
-    /// The body of the one function named `name`, if there is one.
-    fn optional(&self, name: &str) -> Result<Option<&'a syn::Block>, String> {
+    /// The body of the one function named `name`, if there is one, read and compiled.
+    fn optional(&self, name: &str) -> Result<Option<Compiled>, String> {
         let mut found = self.functions.iter().filter(|(n, _)| n == name);
         match (found.next(), found.next()) {
-            (Some(&(_, body)), None) => Ok(Some(body)),
+            (Some((_, body)), None) => Ok(Some(Compiled::function(&syntax::block(body.clone())?)?)),
             (None, _) => Ok(None),
             (Some(_), Some(_)) => Err(format!(
                 "dh-macro generated two functions `{name}`; this is a bug in dh-macro"
@@ -63,8 +58,8 @@ impl<'a> Bodies<'a> {
         }
     }
 
-    /// The body of the one function named `name`.
-    fn get(&self, name: &str) -> Result<&'a syn::Block, String> {
+    /// The body of the one function named `name`, read and compiled.
+    fn get(&self, name: &str) -> Result<Compiled, String> {
         self.optional(name)?.ok_or_else(|| {
             format!("dh-macro generated no function `{name}`; this is a bug in dh-macro")
         })
@@ -80,22 +75,18 @@ const TOLERANCE: f64 = 1e-9;
 
 /// Checks the emitted function bodies (`forward_parts`, `forward_parts_sin_cos`, `frames`,
 /// `link_transforms`, the three Jacobian functions, each as emitted, result assembly included),
-/// found in `items`, the generated forward-kinematics items as parsed (the same parse that feeds
-/// `GENERATED_SOURCE`), and the shown matrices of `model` against the numeric chain of
-/// `description`.
-pub fn run(description: &Description, model: &Model, items: &syn::File) -> Result<(), String> {
+/// found in `items`, the generated forward-kinematics items as emitted, and the shown matrices of
+/// `model` against the numeric chain of `description`.
+pub fn run(description: &Description, model: &Model, items: &TokenStream) -> Result<(), String> {
     let bodies = Bodies::find(items);
     let programs = Programs {
-        forward: Compiled::function(bodies.get("forward_parts")?)?,
-        forward_sin_cos: bodies
-            .optional("forward_parts_sin_cos")?
-            .map(Compiled::function)
-            .transpose()?,
-        frames: Compiled::function(bodies.get("frames")?)?,
-        links: Compiled::function(bodies.get("link_transforms")?)?,
-        jacobian: Compiled::function(bodies.get("jacobian")?)?,
-        jacobian_tool: Compiled::function(bodies.get("jacobian_tool")?)?,
-        forward_with_jacobian: Compiled::function(bodies.get("forward_with_jacobian")?)?,
+        forward: bodies.get("forward_parts")?,
+        forward_sin_cos: bodies.optional("forward_parts_sin_cos")?,
+        frames: bodies.get("frames")?,
+        links: bodies.get("link_transforms")?,
+        jacobian: bodies.get("jacobian")?,
+        jacobian_tool: bodies.get("jacobian_tool")?,
+        forward_with_jacobian: bodies.get("forward_with_jacobian")?,
     };
     let chain = Chain::new(description);
     let mut rng = SplitMix64::new(0x5e1f_c8ec);
@@ -319,7 +310,7 @@ mod tests {
     ) -> Result<(), String> {
         let ident: syn::Ident = syn::parse_quote!(Robot);
         let forward = codegen::forward(description, model, plan, functions, &ident, "robot.yaml");
-        run(description, model, &codegen::parse(&forward.code)?)
+        run(description, model, &forward.code)
     }
 
     #[test]
@@ -341,7 +332,7 @@ mod tests {
     fn a_missing_function_is_reported() {
         let description = test_robots::kr210();
         let model = Model::new(&description);
-        let items: syn::File = syn::parse_quote! { impl Robot { fn frames() {} } };
+        let items = quote::quote! { impl Robot { fn frames() {} } };
         let message = run(&description, &model, &items).unwrap_err();
         assert!(message.contains("no function `forward_parts`"), "{message}");
     }

@@ -7,7 +7,7 @@ use dh_tests::{assert_forward, assert_frames_and_links};
 
 /// The feature test arm.
 #[derive(dh_macro::Kinematics)]
-#[dh(file = "tests/forward_features.yaml")]
+#[dh(file = "tests/forward_features.yaml", generated_source)]
 struct Features;
 
 #[test]

@@ -1,20 +1,24 @@
 //! A tiny interpreter for the straight-line code the macro emits, so that the self-check runs the
 //! emitted tokens themselves, not only the graph they were printed from.
 //!
-//! It understands exactly the emitted subset — `let` of a value, of a `(sin, cos)` pair (from
-//! `::dh_runtime::__private::sin_cos(x)`, std's `.sin_cos()`, or the input `sin_cos[i]`) or of an
-//! array of pairs (from `::dh_runtime::__private::sin_cos_array([x, ..])`), `f64`
-//! literals, names, `q[i]`, `+ - *`, unary `-`, parentheses, the `.0` / `.1` of a `sin_cos`, std's
-//! `.sin()`, `.cos()` — and the assembly of a function's result: `(Matrix3::new(..),
-//! Vector3::new(..))` or an array of `Self::isometry(Matrix3::new(..), Vector3::new(..))`, all
-//! paths in full. A body is parsed once and compiled to a flat list of operations on registers
-//! (names resolved, literals read), which then runs at every sample joint vector: Rust's own
-//! operator grouping (syn parses it as rustc does), f64 arithmetic and the same trigonometry.
-//! Anything outside the subset is refused when the body is compiled.
+//! It understands exactly the emitted subset ([`super::syntax`] reads it from the tokens) — `let`
+//! of a value, of a `(sin, cos)` pair (from `::dh_runtime::__private::sin_cos(x)`, std's
+//! `.sin_cos()`, or the input `sin_cos[i]`) or of an array of pairs (from
+//! `::dh_runtime::__private::sin_cos_array([x, ..])`), `f64` literals, names, `q[i]`, `+ - *`,
+//! unary `-`, parentheses, the `.0` / `.1` of a `sin_cos`, std's `.sin()`, `.cos()` — and the
+//! assembly of a function's result: `(Matrix3::new(..), Vector3::new(..))` or an array of
+//! `Self::isometry(Matrix3::new(..), Vector3::new(..))`, all paths in full. A body is read once and
+//! compiled to a flat list of operations on registers (names resolved, literals read), which then
+//! runs at every sample joint vector: Rust's own operator grouping, f64 arithmetic and the same
+//! trigonometry. Anything outside the subset is refused when the body is compiled.
 
 use std::collections::HashMap;
 
 use foldhash::fast::FixedState;
+
+#[cfg(test)]
+use super::syntax;
+use super::syntax::{unsupported, Block, Expr, Pattern};
 
 /// One generated function body, parsed and compiled to a flat list of operations: its statements,
 /// then the expression of every output entry.
@@ -27,40 +31,36 @@ pub struct Compiled {
 }
 
 impl Compiled {
-    /// Compiles a whole emitted function body, as parsed: its statements, then the result
+    /// Compiles a whole emitted function body, as read: its statements, then the result
     /// expression that assembles the outputs (see the module docs).
-    pub fn function(body: &syn::Block) -> Result<Self, String> {
-        let Some((syn::Stmt::Expr(result, None), statements)) = body.stmts.split_last() else {
-            return Err(unsupported("a function body without a result expression"));
-        };
-        let entries = match result {
+    pub fn function(body: &Block) -> Result<Self, String> {
+        let entries = match &body.result {
             // `forward_with_jacobian`: `(Self::isometry(..), SMatrix::from_array_storage(..))`
-            syn::Expr::Tuple(tuple)
-                if matches!(tuple.elems.first(), Some(syn::Expr::Call(call))
-                    if is_path(&call.func, &["Self", "isometry"], false)) =>
+            Expr::Tuple(elements)
+                if elements
+                    .first()
+                    .is_some_and(|first| is_path(first, &["Self", "isometry"], false)) =>
             {
-                let mut elements = tuple.elems.iter();
-                let Some(syn::Expr::Call(pose)) = elements.next() else {
-                    unreachable!("matched above")
-                };
-                let jacobian = jacobian_entries(elements.next())?;
-                if elements.next().is_some() {
+                let [pose, jacobian] = &elements[..] else {
                     return Err(unsupported("a pose and Jacobian tuple of more than two"));
-                }
-                vec![pose_entries(pose.args.iter())?, jacobian]
+                };
+                vec![
+                    pose_entries(arguments(pose).iter())?,
+                    jacobian_entries(Some(jacobian))?,
+                ]
             }
-            syn::Expr::Tuple(tuple) => vec![pose_entries(tuple.elems.iter())?],
-            syn::Expr::Call(_) => vec![jacobian_entries(Some(result))?],
-            syn::Expr::Array(array) => array
-                .elems
+            Expr::Tuple(elements) => vec![pose_entries(elements.iter())?],
+            Expr::Call { .. } => vec![jacobian_entries(Some(&body.result))?],
+            Expr::Array(elements) => elements
                 .iter()
-                .map(|element| match element {
-                    syn::Expr::Call(call) if is_path(&call.func, &["Self", "isometry"], false) => {
-                        pose_entries(call.args.iter())
+                .map(|element| {
+                    if is_path(element, &["Self", "isometry"], false) {
+                        pose_entries(arguments(element).iter())
+                    } else {
+                        Err(unsupported(
+                            "an array element that is not `Self::isometry(..)`",
+                        ))
                     }
-                    _ => Err(unsupported(
-                        "an array element that is not `Self::isometry(..)`",
-                    )),
                 })
                 .collect::<Result<Vec<_>, _>>()?,
             _ => {
@@ -69,14 +69,14 @@ impl Compiled {
                 ))
             }
         };
-        Compiled::compile(statements, &entries)
+        Compiled::compile(&body.statements, &entries)
     }
 
-    /// Compiles parsed `statements` and each output's entry expressions.
-    fn compile(statements: &[syn::Stmt], entries: &[Vec<syn::Expr>]) -> Result<Self, String> {
+    /// Compiles `statements` and each output's entry expressions.
+    fn compile(statements: &[(Pattern, Expr)], entries: &[Vec<Expr>]) -> Result<Self, String> {
         let mut compiler = Compiler::default();
-        for statement in statements {
-            compiler.statement(statement)?;
+        for (pattern, value) in statements {
+            compiler.statement(pattern, value)?;
         }
         let entries = entries
             .iter()
@@ -94,24 +94,23 @@ impl Compiled {
         self.execute(&[], sin_cos)
     }
 
-    /// Parses `statements` and each output's entry expressions (tests of the parts of a body).
+    /// Reads `statements` and each output's entry expressions (tests of the parts of a body).
     #[cfg(test)]
     pub fn new(
         statements: &proc_macro2::TokenStream,
         entries: &[[proc_macro2::TokenStream; 12]],
     ) -> Result<Self, String> {
-        let block: syn::Block =
-            syn::parse2(quote::quote! { { #statements } }).map_err(unparsable)?;
+        let statements = syntax::statements(statements.clone())?;
         let entries = entries
             .iter()
             .map(|output| {
                 output
                     .iter()
-                    .map(|e| syn::parse2::<syn::Expr>(e.clone()).map_err(unparsable))
+                    .map(|e| syntax::expression_of(e.clone()))
                     .collect::<Result<Vec<_>, _>>()
             })
             .collect::<Result<Vec<_>, _>>()?;
-        Compiled::compile(&block.stmts, &entries)
+        Compiled::compile(&statements, &entries)
     }
 
     /// Runs the body at joint values `q`: the twelve entries of every output.
@@ -182,26 +181,23 @@ impl Compiled {
     }
 }
 
-#[cfg(test)]
-fn unparsable(e: syn::Error) -> String {
-    format!("dh-macro generated code that does not parse ({e}); this is a bug in dh-macro")
-}
-
-fn unsupported(what: &str) -> String {
-    format!("dh-macro's self-check met {what} in the generated code; this is a bug in dh-macro")
+/// The arguments of a call (none for anything else).
+fn arguments(call: &Expr) -> &[Expr] {
+    match call {
+        Expr::Call { arguments, .. } => arguments,
+        _ => &[],
+    }
 }
 
 /// The twelve entries (row-major, translation last in each row) of
 /// `(Matrix3::new(r00, r01, .., r22), Vector3::new(x, y, z))` given as its two arguments.
-fn pose_entries<'a>(
-    mut parts: impl Iterator<Item = &'a syn::Expr>,
-) -> Result<Vec<syn::Expr>, String> {
-    let constructor = |expression: Option<&syn::Expr>, name: &str, count: usize| match expression {
-        Some(syn::Expr::Call(call))
-            if is_path(&call.func, &["dh_runtime", "nalgebra", name, "new"], true)
-                && call.args.len() == count =>
+fn pose_entries<'a>(mut parts: impl Iterator<Item = &'a Expr>) -> Result<Vec<Expr>, String> {
+    let constructor = |expression: Option<&Expr>, name: &str, count: usize| match expression {
+        Some(call)
+            if is_path(call, &["dh_runtime", "nalgebra", name, "new"], true)
+                && arguments(call).len() == count =>
         {
-            Ok(call.args.iter().cloned().collect::<Vec<_>>())
+            Ok(arguments(call).to_vec())
         }
         _ => Err(unsupported(&format!(
             "a pose part that is not `::dh_runtime::nalgebra::{name}::new` with {count} values"
@@ -222,62 +218,52 @@ fn pose_entries<'a>(
 
 /// The entries, column by column, of
 /// `::dh_runtime::nalgebra::SMatrix::from_array_storage(::dh_runtime::nalgebra::ArrayStorage([[..6], ..]))`.
-fn jacobian_entries(expression: Option<&syn::Expr>) -> Result<Vec<syn::Expr>, String> {
+fn jacobian_entries(expression: Option<&Expr>) -> Result<Vec<Expr>, String> {
     let not_a_jacobian = || {
         unsupported(
             "a Jacobian that is not `::dh_runtime::nalgebra::SMatrix::from_array_storage(\
              ::dh_runtime::nalgebra::ArrayStorage([[..], ..]))` of six-entry columns",
         )
     };
-    let Some(syn::Expr::Call(outer)) = expression else {
-        return Err(not_a_jacobian());
+    let outer = expression.ok_or_else(not_a_jacobian)?;
+    let storage = match arguments(outer) {
+        [storage]
+            if is_path(
+                outer,
+                &["dh_runtime", "nalgebra", "SMatrix", "from_array_storage"],
+                true,
+            ) =>
+        {
+            storage
+        }
+        _ => return Err(not_a_jacobian()),
     };
-    if !is_path(
-        &outer.func,
-        &["dh_runtime", "nalgebra", "SMatrix", "from_array_storage"],
-        true,
-    ) || outer.args.len() != 1
-    {
-        return Err(not_a_jacobian());
-    }
-    let syn::Expr::Call(storage) = &outer.args[0] else {
-        return Err(not_a_jacobian());
-    };
-    if !is_path(
-        &storage.func,
-        &["dh_runtime", "nalgebra", "ArrayStorage"],
-        true,
-    ) || storage.args.len() != 1
-    {
-        return Err(not_a_jacobian());
-    }
-    let syn::Expr::Array(columns) = &storage.args[0] else {
-        return Err(not_a_jacobian());
+    let columns = match arguments(storage) {
+        [Expr::Array(columns)]
+            if is_path(storage, &["dh_runtime", "nalgebra", "ArrayStorage"], true) =>
+        {
+            columns
+        }
+        _ => return Err(not_a_jacobian()),
     };
     let mut entries = Vec::new();
-    for column in &columns.elems {
+    for column in columns {
         match column {
-            syn::Expr::Array(column) if column.elems.len() == 6 => {
-                entries.extend(column.elems.iter().cloned());
-            }
+            Expr::Array(column) if column.len() == 6 => entries.extend(column.iter().cloned()),
             _ => return Err(not_a_jacobian()),
         }
     }
     Ok(entries)
 }
 
-/// Whether `function` is the path `segments` (with a leading `::` when `rooted`).
-fn is_path(function: &syn::Expr, segments: &[&str], rooted: bool) -> bool {
-    let syn::Expr::Path(path) = function else {
-        return false;
-    };
-    let names: Vec<String> = path
-        .path
-        .segments
-        .iter()
-        .map(|s| s.ident.to_string())
-        .collect();
-    path.path.leading_colon.is_some() == rooted && names == segments
+/// Whether `call` calls the path `segments` (with a leading `::` when `rooted`).
+fn is_path(call: &Expr, segments: &[&str], rooted: bool) -> bool {
+    match call {
+        Expr::Call {
+            rooted: r, path, ..
+        } => *r == rooted && path.iter().map(String::as_str).eq(segments.iter().copied()),
+        _ => false,
+    }
 }
 
 /// One operation of a compiled body. Each pushes its value (a pair op: sine, then cosine) onto the
@@ -314,7 +300,7 @@ impl Op {
     }
 }
 
-/// Turns the parsed statements and entries into [`Op`]s, once: names resolve to registers here, so
+/// Turns the read statements and entries into [`Op`]s, once: names resolve to registers here, so
 /// that running a body at a joint vector is a pass over a flat list.
 #[derive(Default)]
 struct Compiler {
@@ -333,49 +319,46 @@ impl Compiler {
         register
     }
 
-    fn statement(&mut self, statement: &syn::Stmt) -> Result<(), String> {
-        let syn::Stmt::Local(local) = statement else {
-            return Err(unsupported("a statement that is not `let`"));
-        };
-        let init = local
-            .init
-            .as_ref()
-            .ok_or_else(|| unsupported("a `let` without a value"))?;
-        match &local.pat {
-            syn::Pat::Ident(name) => {
-                let value = self.expression(&init.expr)?;
-                self.names.insert(name.ident.to_string(), value);
+    fn statement(&mut self, pattern: &Pattern, value: &Expr) -> Result<(), String> {
+        match pattern {
+            Pattern::Name(name) => {
+                let value = self.expression(value)?;
+                self.names.insert(name.clone(), value);
             }
-            syn::Pat::Tuple(pair) if pair.elems.len() == 2 => {
-                let sine = self.sin_cos(&init.expr)?.ok_or_else(|| {
+            Pattern::Tuple(pair) if pair.len() == 2 => {
+                let sine = self.sin_cos(value)?.ok_or_else(|| {
                     unsupported("a tuple `let` that is not `trig::sin_cos(x)` or `.sin_cos()`")
                 })?;
-                for (pattern, register) in pair.elems.iter().zip([sine, sine + 1]) {
-                    let syn::Pat::Ident(name) = pattern else {
-                        return Err(unsupported("a tuple pattern that is not two names"));
-                    };
-                    self.names.insert(name.ident.to_string(), register);
-                }
+                self.bind_pair(pair, sine)?;
             }
-            syn::Pat::Slice(pairs) => self.sin_cos_array(pairs, &init.expr)?,
+            Pattern::Array(pairs) => self.sin_cos_array(pairs, value)?,
             _ => return Err(unsupported("an unexpected `let` pattern")),
+        }
+        Ok(())
+    }
+
+    /// Binds the names of a `(sine, cosine)` pattern (`_` binds nothing) to the pair at `sine`.
+    fn bind_pair(&mut self, pair: &[Pattern], sine: usize) -> Result<(), String> {
+        for (pattern, register) in pair.iter().zip([sine, sine + 1]) {
+            match pattern {
+                Pattern::Name(name) => {
+                    self.names.insert(name.clone(), register);
+                }
+                Pattern::Wild => {}
+                _ => return Err(unsupported("a pair pattern that is not names or `_`")),
+            }
         }
         Ok(())
     }
 
     /// `let [(s1, c1), (_, c2), ..] = ::dh_runtime::__private::sin_cos_array([x1, x2, ..]);`:
     /// each pair is `trig::sin_cos` of its angle (what `sin_cos_array` returns, bit for bit).
-    fn sin_cos_array(&mut self, pairs: &syn::PatSlice, init: &syn::Expr) -> Result<(), String> {
-        let arguments = match init {
-            syn::Expr::Call(call) if call.args.len() == 1 && is_trig_sin_cos_array(&call.func) => {
-                match &call.args[0] {
-                    syn::Expr::Array(array) => &array.elems,
-                    _ => {
-                        return Err(unsupported(
-                            "a `sin_cos_array` argument that is not an array",
-                        ))
-                    }
-                }
+    fn sin_cos_array(&mut self, pairs: &[Pattern], init: &Expr) -> Result<(), String> {
+        let angles = match arguments(init) {
+            [Expr::Array(angles)]
+                if is_path(init, &["dh_runtime", "__private", "sin_cos_array"], true) =>
+            {
+                angles
             }
             _ => {
                 return Err(unsupported(
@@ -383,33 +366,25 @@ impl Compiler {
                 ))
             }
         };
-        if arguments.len() != pairs.elems.len() {
+        if angles.len() != pairs.len() {
             return Err(unsupported(
                 "a `sin_cos_array` pattern of another length than its array",
             ));
         }
-        for (pattern, argument) in pairs.elems.iter().zip(arguments) {
-            let syn::Pat::Tuple(pair) = pattern else {
+        for (pattern, angle) in pairs.iter().zip(angles) {
+            let Pattern::Tuple(pair) = pattern else {
                 return Err(unsupported(
                     "a `sin_cos_array` element pattern that is not a pair",
                 ));
             };
-            if pair.elems.len() != 2 {
+            if pair.len() != 2 {
                 return Err(unsupported(
                     "a `sin_cos_array` element pattern that is not a pair",
                 ));
             }
-            let x = self.expression(argument)?;
+            let x = self.expression(angle)?;
             let sine = self.push(Op::RuntimeSinCos(x));
-            for (pattern, register) in pair.elems.iter().zip([sine, sine + 1]) {
-                match pattern {
-                    syn::Pat::Ident(name) => {
-                        self.names.insert(name.ident.to_string(), register);
-                    }
-                    syn::Pat::Wild(_) => {}
-                    _ => return Err(unsupported("a pair pattern that is not names or `_`")),
-                }
-            }
+            self.bind_pair(pair, sine)?;
         }
         Ok(())
     }
@@ -417,19 +392,20 @@ impl Compiler {
     /// The register of the sine of a `(sin, cos)` pair (the cosine's is the next) when
     /// `expression` is `::dh_runtime::__private::sin_cos(x)` (evaluated by that very function),
     /// std's `x.sin_cos()` or the input `sin_cos[i]`; `None` for anything else.
-    fn sin_cos(&mut self, expression: &syn::Expr) -> Result<Option<usize>, String> {
+    fn sin_cos(&mut self, expression: &Expr) -> Result<Option<usize>, String> {
         match expression {
-            syn::Expr::Index(index) if matches!(&*index.expr, syn::Expr::Path(p) if p.path.is_ident("sin_cos")) =>
-            {
-                let i = literal_index(&index.index, "a `sin_cos` index that is not a literal")?;
-                Ok(Some(self.push(Op::Given(i))))
+            Expr::Index(base, i) if **base == Expr::Name("sin_cos".into()) => {
+                Ok(Some(self.push(Op::Given(*i))))
             }
-            syn::Expr::Call(call) if call.args.len() == 1 && is_trig_sin_cos(&call.func) => {
-                let x = self.expression(&call.args[0])?;
+            Expr::Call { arguments, .. }
+                if arguments.len() == 1
+                    && is_path(expression, &["dh_runtime", "__private", "sin_cos"], true) =>
+            {
+                let x = self.expression(&arguments[0])?;
                 Ok(Some(self.push(Op::RuntimeSinCos(x))))
             }
-            syn::Expr::MethodCall(call) if call.method == "sin_cos" && call.args.is_empty() => {
-                let x = self.expression(&call.receiver)?;
+            Expr::Method(receiver, method) if method == "sin_cos" => {
+                let x = self.expression(receiver)?;
                 Ok(Some(self.push(Op::StdSinCos(x))))
             }
             _ => Ok(None),
@@ -437,66 +413,45 @@ impl Compiler {
     }
 
     /// Compiles `expression`; returns the register that holds its value.
-    fn expression(&mut self, expression: &syn::Expr) -> Result<usize, String> {
+    fn expression(&mut self, expression: &Expr) -> Result<usize, String> {
         match expression {
-            syn::Expr::Field(field) => {
+            Expr::Field(base, field) => {
                 let sine = self
-                    .sin_cos(&field.base)?
+                    .sin_cos(base)?
                     .ok_or_else(|| unsupported("a field of something other than a `sin_cos`"))?;
-                match &field.member {
-                    syn::Member::Unnamed(i) if i.index == 0 => Ok(sine),
-                    syn::Member::Unnamed(i) if i.index == 1 => Ok(sine + 1),
+                match field {
+                    0 => Ok(sine),
+                    1 => Ok(sine + 1),
                     _ => Err(unsupported("a `sin_cos` field other than `.0` or `.1`")),
                 }
             }
-            syn::Expr::Lit(literal) => {
-                let value = match &literal.lit {
-                    syn::Lit::Float(f) => f.base10_parse::<f64>().map_err(|e| e.to_string())?,
-                    syn::Lit::Int(i) => i.base10_parse::<f64>().map_err(|e| e.to_string())?,
-                    _ => return Err(unsupported("a literal that is not a number")),
-                };
-                Ok(self.push(Op::Const(value)))
+            Expr::Number(value) => Ok(self.push(Op::Const(*value))),
+            Expr::Name(name) => self
+                .names
+                .get(name)
+                .copied()
+                .ok_or_else(|| unsupported(&format!("`{name}` used before its `let`"))),
+            Expr::Index(base, i) if **base == Expr::Name("q".into()) => {
+                Ok(self.push(Op::Joint(*i)))
             }
-            syn::Expr::Path(path) => {
-                let name = path
-                    .path
-                    .get_ident()
-                    .ok_or_else(|| unsupported("a path"))?
-                    .to_string();
-                self.names
-                    .get(&name)
-                    .copied()
-                    .ok_or_else(|| unsupported(&format!("`{name}` used before its `let`")))
-            }
-            syn::Expr::Index(index) => {
-                let is_q = matches!(&*index.expr, syn::Expr::Path(p) if p.path.is_ident("q"));
-                let i = literal_index(&index.index, "an index that is not a literal")?;
-                if !is_q {
-                    return Err(unsupported("an index outside `q`"));
-                }
-                Ok(self.push(Op::Joint(i)))
-            }
-            syn::Expr::Binary(binary) => {
-                let (a, b) = (
-                    self.expression(&binary.left)?,
-                    self.expression(&binary.right)?,
-                );
-                let op = match binary.op {
-                    syn::BinOp::Add(_) => Op::Add(a, b),
-                    syn::BinOp::Sub(_) => Op::Sub(a, b),
-                    syn::BinOp::Mul(_) => Op::Mul(a, b),
+            Expr::Index(..) => Err(unsupported("an index outside `q`")),
+            Expr::Binary(op, left, right) => {
+                let (a, b) = (self.expression(left)?, self.expression(right)?);
+                let op = match op {
+                    '+' => Op::Add(a, b),
+                    '-' => Op::Sub(a, b),
+                    '*' => Op::Mul(a, b),
                     _ => return Err(unsupported("an operator other than + - *")),
                 };
                 Ok(self.push(op))
             }
-            syn::Expr::Unary(unary) if matches!(unary.op, syn::UnOp::Neg(_)) => {
-                let a = self.expression(&unary.expr)?;
+            Expr::Neg(inner) => {
+                let a = self.expression(inner)?;
                 Ok(self.push(Op::Neg(a)))
             }
-            syn::Expr::Paren(inner) => self.expression(&inner.expr),
-            syn::Expr::MethodCall(call) if call.args.is_empty() => {
-                let x = self.expression(&call.receiver)?;
-                match call.method.to_string().as_str() {
+            Expr::Method(receiver, method) => {
+                let x = self.expression(receiver)?;
+                match method.as_str() {
                     "sin" => Ok(self.push(Op::Sin(x))),
                     "cos" => Ok(self.push(Op::Cos(x))),
                     _ => Err(unsupported("a method other than sin/cos")),
@@ -505,31 +460,6 @@ impl Compiler {
             _ => Err(unsupported("an unexpected expression")),
         }
     }
-}
-
-/// The value of an integer literal index.
-fn literal_index(index: &syn::Expr, otherwise: &str) -> Result<usize, String> {
-    let syn::Expr::Lit(syn::ExprLit {
-        lit: syn::Lit::Int(i),
-        ..
-    }) = index
-    else {
-        return Err(unsupported(otherwise));
-    };
-    i.base10_parse().map_err(|e| e.to_string())
-}
-
-/// Whether `function` is the path `::dh_runtime::__private::sin_cos`.
-fn is_trig_sin_cos(function: &syn::Expr) -> bool {
-    is_path(function, &["dh_runtime", "__private", "sin_cos"], true)
-}
-
-fn is_trig_sin_cos_array(function: &syn::Expr) -> bool {
-    is_path(
-        function,
-        &["dh_runtime", "__private", "sin_cos_array"],
-        true,
-    )
 }
 
 #[cfg(test)]
