@@ -93,7 +93,8 @@ fn located_refusal(
     // A refused `free:` joint is pointed at where `free:` names it.
     let free = match reason {
         dh_runtime::ik::NotClosedForm::FreeJointInMiddle { .. }
-        | dh_runtime::ik::NotClosedForm::FreeJointPrismatic { .. } => located.free.as_ref(),
+        | dh_runtime::ik::NotClosedForm::FreeJointPrismatic { .. }
+        | dh_runtime::ik::NotClosedForm::ArmAngleNotSrs { .. } => located.free.as_ref(),
         _ => None,
     };
     let span = free

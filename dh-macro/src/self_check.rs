@@ -8,6 +8,7 @@ pub(crate) mod interpret;
 mod inverse;
 
 pub use inverse::run as inverse;
+pub use inverse::run_arm_angle as inverse_arm_angle;
 pub use inverse::run_redundant as inverse_redundant;
 
 use dh_runtime::nalgebra::{DMatrix, Isometry3, Matrix4, Vector3};

@@ -39,6 +39,11 @@ pub enum Free {
     Auto,
     /// This joint (0-based index) is held at the parameter's value.
     Joint(usize),
+    /// `free: arm_angle`: the arm angle of an S-R-S arm (shoulder axes 1–3 meeting in a point,
+    /// wrist axes 5–7 meeting in a point): the rotation of the elbow about the shoulder–wrist
+    /// line, from the arm plane of the solution with joint 3 at 0 (see
+    /// [`ArmAngle`](crate::ik::plan::ArmAngle)).
+    ArmAngle,
 }
 
 /// Whether a joint turns (its variable is in θ) or slides (its variable is in d).

@@ -29,6 +29,14 @@ pub struct FanucM20ia;
 #[dh(file = "iiwa14.yaml")]
 pub struct Iiwa14;
 
+/// The KUKA LBR iiwa 14 R820 with the arm angle free (`iiwa14_arm_angle.yaml`, the same DH table
+/// as [`Iiwa14`]): closed-form IK of the S-R-S arm at a value of its arm angle, the elbow's turn
+/// about the shoulder-wrist line from the plane of the solution with joint 3 at 0
+/// (`RedundantInverseKinematics<7>`).
+#[derive(dh_macro::Kinematics)]
+#[dh(file = "iiwa14_arm_angle.yaml")]
+pub struct Iiwa14ArmAngle;
+
 /// The Franka Emika Panda (`panda.yaml`, modified DH convention, 7 joints): closed-form IK with
 /// joint 7 held at the free parameter (`RedundantInverseKinematics<7>`).
 #[derive(dh_macro::Kinematics)]

@@ -147,8 +147,9 @@ impl From<IkError> for RobotError {
 /// The free parameter of a redundant arm's closed form.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Redundancy {
-    /// The joint held at the parameter (0-based).
-    pub joint: usize,
+    /// The joint held at the parameter (0-based); `None` when the parameter is the arm angle of an
+    /// S-R-S arm (`free: arm_angle`).
+    pub joint: Option<usize>,
     /// The value `inverse` uses.
     pub reference: f64,
     /// The range the parameter may take.
@@ -428,7 +429,7 @@ macro_rules! redundant {
             position_nearest: None,
             redundant: Some(RedundantFns {
                 redundancy: Redundancy {
-                    joint: crate::$ty::FREE_JOINT,
+                    joint: Some(crate::$ty::FREE_JOINT),
                     reference: crate::$ty::IK_PLAN.reference,
                     range: crate::$ty::IK_PLAN.range(),
                 },
@@ -461,9 +462,66 @@ macro_rules! redundant {
     };
 }
 
+/// Adapts a generated S-R-S robot type with the arm angle free (`robots::Iiwa14ArmAngle`) to
+/// [`Robot`].
+macro_rules! arm_angle {
+    ($name:literal, $ty:ident) => {
+        Box::new(Builtin::<7, crate::$ty> {
+            name: $name,
+            chain: Chain::new(&crate::$ty::DESCRIPTION),
+            kinematics: crate::$ty,
+            frames: |q| crate::$ty::frames(q).to_vec(),
+            plan: None,
+            most_solutions: crate::$ty::MOST_SOLUTIONS,
+            position_nearest: None,
+            redundant: Some(RedundantFns {
+                redundancy: Redundancy {
+                    joint: None,
+                    reference: dh_runtime::RedundantInverseKinematics::reference(&crate::$ty),
+                    range: crate::$ty::IK_PLAN.range(),
+                },
+                at: |pose, free| {
+                    let solutions = dh_runtime::RedundantInverseKinematics::inverse_at(
+                        &crate::$ty,
+                        pose,
+                        free,
+                    )?;
+                    Ok(solutions.iter().map(|q| q.to_vec()).collect())
+                },
+                check: |chain, samples, seed| {
+                    dh_runtime::check::inverse_redundant::<7, _>(
+                        &crate::$ty,
+                        chain,
+                        samples,
+                        seed,
+                        |q| builtin::arm_regular(&crate::$ty, q),
+                    )
+                },
+            }),
+            texts: Texts {
+                symbolic_text: crate::$ty::SYMBOLIC_TEXT,
+                symbolic_latex: crate::$ty::SYMBOLIC_LATEX,
+                symbolic_jacobian_text: crate::$ty::SYMBOLIC_JACOBIAN_TEXT,
+                symbolic_jacobian_latex: crate::$ty::SYMBOLIC_JACOBIAN_LATEX,
+                generated_source: crate::$ty::GENERATED_SOURCE,
+            },
+        })
+    };
+}
+
 /// The command-line names of the built-in robots, in the order [`builtin`] lists them.
-pub const NAMES: [&str; 10] = [
-    "kr210", "puma560", "irb2400", "m20ia", "ur5", "ur10e", "stanford", "iiwa14", "panda", "jaco2",
+pub const NAMES: [&str; 11] = [
+    "kr210",
+    "puma560",
+    "irb2400",
+    "m20ia",
+    "ur5",
+    "ur10e",
+    "stanford",
+    "iiwa14",
+    "iiwa14_arm_angle",
+    "panda",
+    "jaco2",
 ];
 
 /// The built-in robot called `name` (case-insensitive).
@@ -478,6 +536,7 @@ pub fn find(name: &str) -> Result<Box<dyn Robot>, RobotError> {
         "ur10e" => closed!("ur10e", Ur10e),
         "stanford" => closed!("stanford", StanfordArm),
         "iiwa14" => redundant!("iiwa14", Iiwa14),
+        "iiwa14_arm_angle" => arm_angle!("iiwa14_arm_angle", Iiwa14ArmAngle),
         "panda" => redundant!("panda", Panda),
         "jaco2" => generated!("jaco2", Jaco2, 6, plan: None, most: numeric),
         _ => {

@@ -21,6 +21,7 @@ pub fn tokens(description: &Description) -> TokenStream {
     let free = match description.free {
         Free::Auto => quote! { Auto },
         Free::Joint(index) => quote! { Joint(#index) },
+        Free::ArmAngle => quote! { ArmAngle },
     };
     let joints = description.joints.iter().map(joint);
     let base = description.base.iter().map(elementary);

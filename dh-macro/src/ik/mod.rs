@@ -4,16 +4,18 @@
 //! runs the IK self-check on it (`self_check::inverse`) and emits it ([`closed`]); an arm outside
 //! the families is a compile error that says what was found, points at the rows of the joints
 //! involved and says how to proceed. A 7-joint arm holds its first or last joint at the free
-//! parameter and solves the other six by their plan ([`redundant`]). `ik: numeric` emits the runtime's numeric solver
+//! parameter and solves the other six by their plan ([`redundant`]); with `free: arm_angle` an
+//! S-R-S arm is solved at a value of its arm angle ([`arm_angle`]). `ik: numeric` emits the runtime's numeric solver
 //! ([`numeric`]); `ik: none` emits nothing.
 
+mod arm_angle;
 mod closed;
 mod numeric;
 mod plan_literal;
 mod redundant;
 
-use dh_runtime::ik::plan::{most_solutions, NotClosedForm, Plan, Redundant};
-use dh_runtime::{Description, IkMode};
+use dh_runtime::ik::plan::{most_solutions, ArmAngle, NotClosedForm, Plan, Redundant};
+use dh_runtime::{Description, Free, IkMode};
 use proc_macro2::TokenStream;
 
 /// Why no IK could be emitted.
@@ -35,6 +37,17 @@ pub fn emit(
     match description.ik {
         IkMode::None => Ok(TokenStream::new()),
         IkMode::Numeric => Ok(numeric::emit(description, ident)),
+        IkMode::Closed if description.free == Free::ArmAngle => {
+            let plan = ArmAngle::build(description).map_err(Refusal::NotClosedForm)?;
+            crate::self_check::inverse_arm_angle(description, &plan)
+                .map_err(Refusal::SelfCheck)?;
+            Ok(arm_angle::emit(
+                &plan,
+                plan.most_solutions(),
+                ident,
+                sin_cos_forward,
+            ))
+        }
         IkMode::Closed if description.dof() == 7 => {
             let plan = Redundant::build(description).map_err(Refusal::NotClosedForm)?;
             crate::self_check::inverse_redundant(description, &plan).map_err(Refusal::SelfCheck)?;
@@ -128,6 +141,29 @@ mod tests {
         let refusal = Redundant::build(&panda).unwrap_err();
         assert!(refusal.to_string().ends_with("joint 7 works"), "{refusal}");
         assert!(refusal.help().contains("joint 7"), "{}", refusal.help());
+    }
+
+    #[test]
+    fn the_arm_angle_needs_an_srs_arm() {
+        let mut iiwa = load("iiwa14.yaml");
+        iiwa.free = Free::ArmAngle;
+        let tokens = emit(&iiwa, &syn::parse_quote!(Robot), true).unwrap();
+        let file: syn::File = syn::parse2(tokens).unwrap();
+        assert_eq!(file.items.len(), 3);
+        // The Panda's wrist does not meet in a point (a7 = 0.088).
+        let mut panda = load("panda.yaml");
+        panda.free = Free::ArmAngle;
+        match emit(&panda, &syn::parse_quote!(Robot), true) {
+            Err(Refusal::NotClosedForm(refusal)) => {
+                let message = refusal.to_string();
+                assert!(
+                    message.contains("joint axes 5, 6 and 7 do not meet in one point (0.088 m apart)"),
+                    "{message}"
+                );
+                assert_eq!(refusal.joints(), vec![5, 6, 7]);
+            }
+            other => panic!("expected a refusal, got {other:?}"),
+        }
     }
 
     #[test]

@@ -2,7 +2,7 @@
 //! generated robot holds and runs.
 
 use dh_runtime::ik::plan::{
-    Elbow, Family, Held, Parallel, Plan, Position, Redundant, Shoulder, Spherical, Third, Wrist,
+    ArmAngle, Elbow, Family, Held, Parallel, Plan, Position, Redundant, Shoulder, Spherical, Third, Wrist,
 };
 use proc_macro2::TokenStream;
 use quote::quote;
@@ -33,6 +33,35 @@ pub fn redundant(redundant: &Redundant) -> TokenStream {
             point: #point,
             limits: Self::LIMITS[#index],
             reference: #reference,
+        }
+    }
+}
+
+/// The plan of an S-R-S arm with the arm angle free, as a `const` expression in the robot's
+/// `impl` (its limits are `Self::LIMITS`).
+pub fn arm_angle(plan: &ArmAngle) -> TokenStream {
+    let axes = plan.axes.iter().map(vector);
+    let (shoulder, wrist_in_tool) = (vector(&plan.shoulder), vector(&plan.wrist_in_tool));
+    let (wrist_from_elbow, shoulder_from_elbow) = (
+        vector(&plan.wrist_from_elbow),
+        vector(&plan.shoulder_from_elbow),
+    );
+    let elbow = plan.elbow.map(float);
+    let tool_back = plan.tool_back.iter().map(vector);
+    let shoulder_reference = plan.shoulder_reference.iter().map(vector);
+    let wrist_reference = plan.wrist_reference.iter().map(vector);
+    quote! {
+        ::dh_runtime::__private::ArmAngle {
+            axes: [#(#axes),*],
+            shoulder: #shoulder,
+            wrist_in_tool: #wrist_in_tool,
+            wrist_from_elbow: #wrist_from_elbow,
+            shoulder_from_elbow: #shoulder_from_elbow,
+            elbow: [#(#elbow),*],
+            tool_back: [#(#tool_back),*],
+            shoulder_reference: [#(#shoulder_reference),*],
+            wrist_reference: [#(#wrist_reference),*],
+            limits: Self::LIMITS,
         }
     }
 }

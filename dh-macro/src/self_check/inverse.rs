@@ -12,7 +12,7 @@
 
 use std::cell::RefCell;
 
-use dh_runtime::ik::plan::{Mode, Plan, Redundant, MAX_SOLUTIONS};
+use dh_runtime::ik::plan::{ArmAngle, Mode, Plan, Redundant, MAX_SOLUTIONS};
 use dh_runtime::nalgebra::Isometry3;
 use dh_runtime::pose::pose_error;
 use dh_runtime::rng::SplitMix64;
@@ -211,6 +211,71 @@ pub fn run_redundant(description: &Description, plan: &Redundant) -> Result<(), 
         }
     }
     Ok(())
+}
+
+/// The IK self-check of an S-R-S arm with the arm angle free: for [`SAMPLES`] random joint vectors
+/// within limits, the solutions at each sample's own arm angle must contain it and every one must
+/// reproduce the pose.
+pub fn run_arm_angle(description: &Description, plan: &ArmAngle) -> Result<(), String> {
+    let chain = FixedChain::<7>::from_description(description).map_err(|e| e.to_string())?;
+    let verify = |_: &[(f64, f64); 7], q: &[f64; 7]| {
+        let pose = chain.forward(q);
+        (
+            pose.rotation.to_rotation_matrix().into_inner(),
+            pose.translation.vector,
+        )
+    };
+    let name = |j: usize| description.joints[j].name.clone();
+    let mut rng = SplitMix64::new(0xa7_a9_1e);
+    let mut solutions = Box::new(Solutions::<7, MAX_SOLUTIONS>::new());
+    for _ in 0..SAMPLES {
+        let sample: [f64; 7] = std::array::from_fn(|j| {
+            let (lower, upper) = description.joints[j].sample_range();
+            rng.uniform(lower, upper)
+        });
+        let pose = chain.forward(&sample);
+        solutions.clear();
+        if let Err(error) = plan.solve_at_into(
+            &pose,
+            plan.free_of(&sample),
+            &sample,
+            Mode::Every,
+            &mut solutions,
+            verify,
+            name,
+        ) {
+            return Err(arm_angle_failure(
+                &sample,
+                &format!("failed: {error}"),
+            ));
+        }
+        let found = solutions.iter().any(|q| {
+            q.iter()
+                .zip(&sample)
+                .all(|(a, b)| (a - b).abs() <= TOLERANCE)
+        });
+        if !found {
+            return Err(arm_angle_failure(&sample, "did not return it"));
+        }
+        for q in solutions.iter() {
+            let (position, angle) = pose_error(&chain.forward(q), &pose);
+            if position > TOLERANCE || angle > TOLERANCE {
+                return Err(arm_angle_failure(
+                    &sample,
+                    &format!("returned {q:?}, which misses it by {position:e} m, {angle:e} rad"),
+                ));
+            }
+        }
+    }
+    Ok(())
+}
+
+fn arm_angle_failure(q: &[f64; 7], what: &str) -> String {
+    format!(
+        "dh-macro's IK self-check failed: for the pose of {q:?} at its own arm angle the \
+         closed-form plan of the S-R-S arm {what}. No code was generated. This is a bug in \
+         dh-macro: please report it with the YAML file."
+    )
 }
 
 fn redundant_failure(family: &str, q: &[f64; 7], what: &str) -> String {

@@ -77,6 +77,27 @@ pub(super) fn six_joints_regular(robot: &impl Jacobian<7>, held: usize, q: &[f64
     six.singular_values().min() >= SIX_JOINTS_SINGULAR
 }
 
+/// Whether an S-R-S arm with the arm angle free is away from its singularities at `q`: its
+/// Jacobian's smallest singular value (the stretched elbow) and the volumes spanned by the
+/// shoulder's and the wrist's axes (axes 1 and 3, or 5 and 7, in line) are at least
+/// [`SIX_JOINTS_SINGULAR`]; there the source is recovered only to about the square root of the
+/// rounding, or a joint is left to the seed.
+pub(super) fn arm_regular(robot: &impl Jacobian<7>, q: &[f64; 7]) -> bool {
+    let jacobian = robot.jacobian(q);
+    let axis = |j: usize| {
+        dh_runtime::nalgebra::Vector3::new(
+            jacobian[(3, j)],
+            jacobian[(4, j)],
+            jacobian[(5, j)],
+        )
+    };
+    let spanned = |a: usize| axis(a).dot(&axis(a + 1).cross(&axis(a + 2))).abs();
+    let square = jacobian * jacobian.transpose();
+    spanned(0) >= SIX_JOINTS_SINGULAR
+        && spanned(4) >= SIX_JOINTS_SINGULAR
+        && square.symmetric_eigenvalues().min() >= SIX_JOINTS_SINGULAR * SIX_JOINTS_SINGULAR
+}
+
 /// A generated 7-joint robot's `inverse_at`, its solutions as vectors.
 pub(super) type InverseAt = fn(&Isometry3<f64>, f64) -> Result<Vec<Vec<f64>>, IkError>;
 

@@ -61,7 +61,7 @@ fn perpendicular_part(x: Vector3<f64>, unit: &Vector3<f64>) -> Vector3<f64> {
 }
 
 /// A unit vector perpendicular to `axis`, as simple as possible (exact for basis axes).
-fn reference_for(axis: &Vector3<f64>) -> Vector3<f64> {
+pub(super) fn reference_for(axis: &Vector3<f64>) -> Vector3<f64> {
     let across_x = axis.cross(&Vector3::x());
     snap(
         if across_x.norm() > 0.5 {
@@ -74,7 +74,7 @@ fn reference_for(axis: &Vector3<f64>) -> Vector3<f64> {
 }
 
 /// Where the axes of joints `i`, `j`, `k` (0-based) meet, or why they do not.
-fn meeting_point(g: &Geometry, i: usize, j: usize, k: usize) -> Result<Vector3<f64>, Mismatch> {
+pub(super) fn meeting_point(g: &Geometry, i: usize, j: usize, k: usize) -> Result<Vector3<f64>, Mismatch> {
     let rows = [g.joints[i].row, g.joints[j].row, g.joints[k].row];
     let (a, b, c) = (&g.joints[i], &g.joints[j], &g.joints[k]);
     let point = match common_normal(a, b) {
@@ -111,7 +111,7 @@ fn meeting_point(g: &Geometry, i: usize, j: usize, k: usize) -> Result<Vector3<f
     Ok(snap(point))
 }
 
-fn revolute(g: &Geometry, joints: &[usize]) -> Result<(), Mismatch> {
+pub(super) fn revolute(g: &Geometry, joints: &[usize]) -> Result<(), Mismatch> {
     match joints
         .iter()
         .find(|&&j| g.joints[j].kind == JointKind::Prismatic)

@@ -26,7 +26,9 @@
 //! each step first), within one branch the 2π-equivalents inside the limits in ascending
 //! lexicographic order.
 
+mod arm_angle;
 mod families;
+mod family_search;
 mod position_only;
 mod redundant;
 mod refine;
@@ -48,7 +50,9 @@ use alloc::borrow::Cow;
 
 use nalgebra::{Isometry3, Matrix3, Vector3};
 
+pub use arm_angle::{ArmAngle, ARM_ANGLE_REFERENCE};
 pub use families::{Branch, BranchSide, Family, Parallel, Spherical};
+pub use family_search::FreeParameter;
 pub use position_only::most_position_solutions;
 pub use redundant::{
     Held, Redundant, Verify7, BRANCH_MISSING, CONVERGED_STEP, FOLD_NEIGHBOUR, LIMIT_MARGIN,

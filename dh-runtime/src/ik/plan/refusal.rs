@@ -197,6 +197,12 @@ pub enum NotClosedForm {
         /// Why the chain left has no plan.
         reason: Box<NotClosedForm>,
     },
+    /// `free: arm_angle` on an arm that is not S-R-S (axes 1, 2, 3 meeting in the shoulder, axes
+    /// 5, 6, 7 in the wrist, a revolute elbow that changes the shoulder–wrist distance).
+    ArmAngleNotSrs {
+        /// What was found instead.
+        mismatch: Mismatch,
+    },
     /// Without `free:`, neither holding the last joint nor the first leaves a closed form.
     NoFreeJoint {
         /// Why holding the last joint does not.
@@ -241,6 +247,7 @@ impl NotClosedForm {
                 joints
             }
             NotClosedForm::NoFreeJoint { last, .. } => last.joints(),
+            NotClosedForm::ArmAngleNotSrs { mismatch } => mismatch.joints(),
         }
     }
 
@@ -262,6 +269,10 @@ impl NotClosedForm {
                 )
             }
             NotClosedForm::HeldChain { reason, .. } => reason.help(),
+            NotClosedForm::ArmAngleNotSrs { .. } => format!(
+                "hold an end joint instead (`free:` with the name of joint 1 or 7, or leave \
+                 `free:` out and the compiler picks), or {HOW_TO_PROCEED}"
+            ),
             _ => format!("{HOW_TO_PROCEED}; the closed form solves {FAMILIES}"),
         }
     }
@@ -305,6 +316,12 @@ impl fmt::Display for NotClosedForm {
                 )
             }
             NotClosedForm::NoFreeJoint { last, first } => write!(f, "{last}; {first}"),
+            NotClosedForm::ArmAngleNotSrs { mismatch } => write!(
+                f,
+                "no closed-form inverse kinematics with `free: arm_angle`: the arm angle needs an \
+                 S-R-S arm (axes 1, 2, 3 meeting in the shoulder, axes 5, 6, 7 in the wrist), and \
+                 {mismatch}"
+            ),
             NotClosedForm::NoFamily {
                 spherical,
                 parallel,

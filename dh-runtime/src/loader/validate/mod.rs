@@ -243,12 +243,14 @@ impl Validator {
         })
     }
 
-    /// The `free:` value: the name of one of the joints, on a 7-joint arm.
+    /// The `free:` value: the name of one of the joints, or `arm_angle`, on a 7-joint arm (a joint
+    /// named `arm_angle` is that joint).
     fn free(&mut self, node: &Node, joints: &[Joint]) -> Option<Free> {
         let options: Vec<(&str, Free)> = joints
             .iter()
             .enumerate()
             .map(|(i, joint)| (&*joint.name, Free::Joint(i)))
+            .chain(core::iter::once(("arm_angle", Free::ArmAngle)))
             .collect();
         let free = self.choice(node, "free", "joint name", &options)?;
         if joints.len() != 7 {

@@ -119,7 +119,7 @@ fn print_table(
     rows: &[Row],
     nearest: Option<&Row>,
     unit: AngleUnit,
-    free: Option<(usize, f64)>,
+    free: Option<(Option<usize>, f64)>,
 ) {
     outln!(
         "{} ({}): {} solution{} within the joint limits (joint values in {})",
@@ -138,10 +138,14 @@ fn print_table(
     }
     if let Some((joint, value)) = free {
         let shown = unit.in_unit(value);
+        let parameter = match joint {
+            Some(joint) => format!("joint {} (`{}`)", joint + 1, robot.joint_names()[joint]),
+            None => "the arm angle (the elbow's turn about the shoulder-wrist line from the \
+                     plane of the solution with joint 3 at 0)"
+                .to_string(),
+        };
         outln!(
-            "free parameter: joint {} (`{}`) at {} {}{}",
-            joint + 1,
-            robot.joint_names()[joint],
+            "free parameter: {parameter} at {} {}{}",
             output::clean(shown),
             unit.label(),
             if nearest.is_some() {
@@ -205,11 +209,19 @@ fn row_json(r: &Row) -> Value {
     })
 }
 
-fn print_json(robot: &dyn Robot, rows: &[Row], nearest: Option<&Row>, free: Option<(usize, f64)>) {
+fn print_json(
+    robot: &dyn Robot,
+    rows: &[Row],
+    nearest: Option<&Row>,
+    free: Option<(Option<usize>, f64)>,
+) {
     output::print_json(&json!({
         "robot": robot.name(),
         "ik": robot.backends().inverse,
-        "free": free.map(|(joint, value)| json!({ "joint": joint + 1, "value": value })),
+        "free": free.map(|(joint, value)| match joint {
+            Some(joint) => json!({ "joint": joint + 1, "value": value }),
+            None => json!({ "arm_angle": true, "value": value }),
+        }),
         "solutions": rows.iter().map(row_json).collect::<Vec<_>>(),
         "nearest": nearest.map(row_json),
     }));

@@ -25,17 +25,27 @@ pub enum Format {
     Rust,
 }
 
-/// For a 7-joint closed-form robot: which joint its inverse kinematics holds at the free parameter.
+/// For a 7-joint closed-form robot: which joint its inverse kinematics holds at the free parameter,
+/// or that the parameter is the arm angle.
 fn free_parameter(robot: &dyn Robot) -> Option<String> {
     let redundancy = robot.redundancy()?;
     let (lower, upper) = redundancy.range;
-    Some(format!(
-        "Closed-form IK with joint {} (`{}`) free: `inverse_at(pose, value)` solves the other six \
-         joints at any value in [{lower:.4}, {upper:.4}] rad; `inverse` uses {} rad",
-        redundancy.joint + 1,
-        robot.joint_names()[redundancy.joint],
-        redundancy.reference
-    ))
+    Some(match redundancy.joint {
+        Some(joint) => format!(
+            "Closed-form IK with joint {} (`{}`) free: `inverse_at(pose, value)` solves the other \
+             six joints at any value in [{lower:.4}, {upper:.4}] rad; `inverse` uses {} rad",
+            joint + 1,
+            robot.joint_names()[joint],
+            redundancy.reference
+        ),
+        None => format!(
+            "Closed-form IK with the arm angle free (S-R-S): `inverse_at(pose, psi)` solves every \
+             joint at the arm angle psi in [{lower:.4}, {upper:.4}] rad, the elbow's turn about \
+             the shoulder-wrist line from the plane of the solution with joint 3 at 0; `inverse` \
+             uses {} rad",
+            redundancy.reference
+        ),
+    })
 }
 
 /// Prints `robot` in `format`.
