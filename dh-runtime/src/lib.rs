@@ -64,8 +64,8 @@ pub mod __private {
     pub use crate::ik::angles::{equivalent_range, wrap};
     pub use crate::ik::failures::Failures;
     pub use crate::ik::plan::{
-        ArmAngle, ArmBranch, Elbow, Family, FreeParameter, Held, Mode, Parallel, ParallelWrist, Plan, Position, Redundant,
-        Shoulder, Spherical, Third, Wrist, BRANCHES,
+        ArmAngle, ArmBranch, Elbow, Family, FreeParameter, Held, Mode, Parallel, ParallelWrist,
+        Plan, Position, Redundant, Shoulder, Spherical, Third, Wrist, BRANCHES,
     };
     pub use crate::math::{atan2, sqrt};
     pub use crate::pose::validate;

@@ -284,7 +284,8 @@ fn the_family_is_continuous_in_the_arm_angle() {
 
 /// The bound on how far the nearest solution may lie from a source at ε from the stretched arm:
 /// the elbow's two values merge there and the wrist distance determines q4 to about
-/// rounding / ε, and no better than √(rounding) (≈ 1e-8 rad, the others following it).
+/// rounding / ε, and no better than √(rounding) (≈ 1e-8 rad); the other joints follow q4's error
+/// amplified by the shoulder's and the wrist's conditioning (divided by it at the call).
 fn stretched_band(epsilon: f64) -> f64 {
     (1e-14 / epsilon).clamp(1e-9, 1e-6)
 }
@@ -298,7 +299,10 @@ fn the_stretched_arm_gives_exact_answers() {
     while cases < 2000 {
         let mut source = random_joints(&mut rng);
         source[3] = 0.5;
-        if conditioning(&source) < 1e-2 {
+        // The shoulder's and the wrist's conditioning (the elbow bent): the error of q4 reaches
+        // the other joints amplified by up to its inverse.
+        let conditioned = conditioning(&source);
+        if conditioned < 1e-2 {
             continue;
         }
         cases += 1;
@@ -326,7 +330,7 @@ fn the_stretched_arm_gives_exact_answers() {
                     .map(|q| max_difference(q, &source))
                     .fold(f64::INFINITY, f64::min);
                 assert!(
-                    closest <= stretched_band(epsilon.max(1e-300)),
+                    closest <= stretched_band(epsilon.max(1e-300)) / conditioned,
                     "stretched at {epsilon:e}: {source:?} not among {solutions:?} ({closest:e})"
                 );
                 worst[k] = worst[k].max(closest);

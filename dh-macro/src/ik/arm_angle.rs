@@ -11,7 +11,12 @@ use super::plan_literal;
 
 /// The closed-form IK items for `ident`, an S-R-S arm whose plan is `plan` and whose bound on
 /// the solutions of one pose at one arm angle is `most`.
-pub fn emit(plan: &ArmAngle, most: usize, ident: &syn::Ident, sin_cos_forward: bool) -> TokenStream {
+pub fn emit(
+    plan: &ArmAngle,
+    most: usize,
+    ident: &syn::Ident,
+    sin_cos_forward: bool,
+) -> TokenStream {
     let literal = plan_literal::arm_angle(plan);
     let verify = if sin_cos_forward {
         quote!(|sin_cos: &[(f64, f64); 7], _q: &[f64; 7]| Self::forward_parts_sin_cos(sin_cos))

@@ -39,8 +39,7 @@ pub fn emit(
         IkMode::Numeric => Ok(numeric::emit(description, ident)),
         IkMode::Closed if description.free == Free::ArmAngle => {
             let plan = ArmAngle::build(description).map_err(Refusal::NotClosedForm)?;
-            crate::self_check::inverse_arm_angle(description, &plan)
-                .map_err(Refusal::SelfCheck)?;
+            crate::self_check::inverse_arm_angle(description, &plan).map_err(Refusal::SelfCheck)?;
             Ok(arm_angle::emit(
                 &plan,
                 plan.most_solutions(),
@@ -157,7 +156,8 @@ mod tests {
             Err(Refusal::NotClosedForm(refusal)) => {
                 let message = refusal.to_string();
                 assert!(
-                    message.contains("joint axes 5, 6 and 7 do not meet in one point (0.088 m apart)"),
+                    message
+                        .contains("joint axes 5, 6 and 7 do not meet in one point (0.088 m apart)"),
                     "{message}"
                 );
                 assert_eq!(refusal.joints(), vec![5, 6, 7]);

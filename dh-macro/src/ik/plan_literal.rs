@@ -2,7 +2,8 @@
 //! generated robot holds and runs.
 
 use dh_runtime::ik::plan::{
-    ArmAngle, Elbow, Family, Held, Parallel, Plan, Position, Redundant, Shoulder, Spherical, Third, Wrist,
+    ArmAngle, Elbow, Family, Held, Parallel, Plan, Position, Redundant, Shoulder, Spherical, Third,
+    Wrist,
 };
 use proc_macro2::TokenStream;
 use quote::quote;

@@ -140,7 +140,7 @@ pub fn emit(
             /// The solution closest to `current` over the whole family (every joint weighted 1):
             /// a search over the free parameter seeded at `free_of(current)`, every candidate an
             /// exact closed-form solution within the limits (see
-            /// `dh_runtime::ik::plan::Redundant::nearest`).
+            /// `dh_runtime::ik::plan::FreeParameter::nearest`).
             #[inline]
             fn inverse_nearest(
                 &self,
@@ -148,7 +148,8 @@ pub fn emit(
                 current: &[f64; 7],
             ) -> ::core::result::Result<[f64; 7], ::dh_runtime::IkError> {
                 const PLAN: ::dh_runtime::__private::Redundant = #ident::IK_PLAN;
-                PLAN.nearest(
+                ::dh_runtime::__private::FreeParameter::nearest(
+                    &PLAN,
                     current,
                     |free: f64, solutions: &mut ::dh_runtime::Solutions<7, #most_literal>| {
                         Self::inverse_at_into(

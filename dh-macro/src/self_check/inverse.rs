@@ -244,10 +244,7 @@ pub fn run_arm_angle(description: &Description, plan: &ArmAngle) -> Result<(), S
             verify,
             name,
         ) {
-            return Err(arm_angle_failure(
-                &sample,
-                &format!("failed: {error}"),
-            ));
+            return Err(arm_angle_failure(&sample, &format!("failed: {error}")));
         }
         let found = solutions.iter().any(|q| {
             q.iter()

@@ -85,11 +85,7 @@ pub(super) fn six_joints_regular(robot: &impl Jacobian<7>, held: usize, q: &[f64
 pub(super) fn arm_regular(robot: &impl Jacobian<7>, q: &[f64; 7]) -> bool {
     let jacobian = robot.jacobian(q);
     let axis = |j: usize| {
-        dh_runtime::nalgebra::Vector3::new(
-            jacobian[(3, j)],
-            jacobian[(4, j)],
-            jacobian[(5, j)],
-        )
+        dh_runtime::nalgebra::Vector3::new(jacobian[(3, j)], jacobian[(4, j)], jacobian[(5, j)])
     };
     let spanned = |a: usize| axis(a).dot(&axis(a + 1).cross(&axis(a + 2))).abs();
     let square = jacobian * jacobian.transpose();

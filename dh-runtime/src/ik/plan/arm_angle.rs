@@ -77,7 +77,13 @@ const FREE_ANGLE: f64 = 1e-20;
 fn rotation(axis: &[f64; 3], (s, c): SinCos) -> Matrix3<f64> {
     let [x, y, z] = *axis;
     let t = 1.0 - c;
-    let diagonal = |k: f64| if k == 1.0 || k == -1.0 { 1.0 } else { c + scale(k * k, t) };
+    let diagonal = |k: f64| {
+        if k == 1.0 || k == -1.0 {
+            1.0
+        } else {
+            c + scale(k * k, t)
+        }
+    };
     Matrix3::new(
         diagonal(x),
         scale(x * y, t) + scale(-z, s),
@@ -278,7 +284,8 @@ impl ArmAngle {
         }
         let rotation_target = pose.rotation.to_rotation_matrix().into_inner();
         let translation = pose.translation.vector;
-        let d = rotation_target * vector(&self.wrist_in_tool) + translation - vector(&self.shoulder);
+        let d =
+            rotation_target * vector(&self.wrist_in_tool) + translation - vector(&self.shoulder);
         let length2 = d.norm_squared();
         let [a, b, k, r2] = self.elbow;
         let elbows = match harmonic(a, b, k - 0.5 * length2, r2, 0.0) {
@@ -325,8 +332,7 @@ impl ArmAngle {
                     seed_sc[2],
                 );
                 // The joints found, not `shoulder`: the wrist takes up their rounding.
-                let r1234 =
-                    r12 * rotation(&self.axes[2], third) * rotation(&self.axes[3], elbow);
+                let r1234 = r12 * rotation(&self.axes[2], third) * rotation(&self.axes[3], elbow);
                 let wrist = r1234.transpose() * arm_rotation;
                 let axis7 = wrist * vector(&self.axes[6]);
                 let Ok((wrist_count, wrists)) = two_rotations(
@@ -390,7 +396,8 @@ impl ArmAngle {
     ) -> Option<SMatrix<f64, 7, 1>> {
         let mut null = SMatrix::<f64, 7, 1>::zeros();
         for j in 0..7 {
-            let minor = nalgebra::Matrix6::from_fn(|r, c| jacobian[(r, if c < j { c } else { c + 1 })]);
+            let minor =
+                nalgebra::Matrix6::from_fn(|r, c| jacobian[(r, if c < j { c } else { c + 1 })]);
             let sign = if j % 2 == 0 { 1.0 } else { -1.0 };
             null[j] = sign * minor.determinant();
         }
@@ -402,7 +409,8 @@ impl ArmAngle {
         let h = 1e-6;
         let ahead: [f64; 7] = core::array::from_fn(|j| q[j] + h * null[j]);
         let behind: [f64; 7] = core::array::from_fn(|j| q[j] - h * null[j]);
-        let rate = super::super::angles::wrap(self.free_of(&ahead) - self.free_of(&behind)) / (2.0 * h);
+        let rate =
+            super::super::angles::wrap(self.free_of(&ahead) - self.free_of(&behind)) / (2.0 * h);
         if !(rate.abs() > 1e-9) || !rate.is_finite() {
             return None;
         }
@@ -480,7 +488,10 @@ fn push<const C: usize>(
             let nearest_zero: [f64; 7] = core::array::from_fn(|j| {
                 (0..ranges[j].1)
                     .map(|k| equivalent(ranges[j].0, k, limits[j]))
-                    .fold(f64::INFINITY, |best, x| if x.abs() < best.abs() { x } else { best })
+                    .fold(
+                        f64::INFINITY,
+                        |best, x| if x.abs() < best.abs() { x } else { best },
+                    )
             });
             out.push(nearest_zero);
         }
@@ -569,7 +580,12 @@ mod build {
             let k = 0.5 * (a.norm_squared() + b.norm_squared()) - along;
             let r2 = coefficient_a * coefficient_a + coefficient_b * coefficient_b;
             let tool = g.zero.inverse();
-            let back = g.zero.rotation.to_rotation_matrix().into_inner().transpose();
+            let back = g
+                .zero
+                .rotation
+                .to_rotation_matrix()
+                .into_inner()
+                .transpose();
             let axes: [[f64; 3]; 7] = core::array::from_fn(|j| array(g.joints[j].direction));
             let reference = |axis: Vector3<f64>| {
                 let from = reference_for(&axis);

@@ -74,7 +74,12 @@ pub(super) fn reference_for(axis: &Vector3<f64>) -> Vector3<f64> {
 }
 
 /// Where the axes of joints `i`, `j`, `k` (0-based) meet, or why they do not.
-pub(super) fn meeting_point(g: &Geometry, i: usize, j: usize, k: usize) -> Result<Vector3<f64>, Mismatch> {
+pub(super) fn meeting_point(
+    g: &Geometry,
+    i: usize,
+    j: usize,
+    k: usize,
+) -> Result<Vector3<f64>, Mismatch> {
     let rows = [g.joints[i].row, g.joints[j].row, g.joints[k].row];
     let (a, b, c) = (&g.joints[i], &g.joints[j], &g.joints[k]);
     let point = match common_normal(a, b) {

@@ -306,7 +306,6 @@ pub trait FreeParameter {
         }
         step
     }
-
 }
 
 fn squared_distance(a: &[f64; 7], b: &[f64; 7]) -> f64 {
@@ -319,4 +318,3 @@ fn max_difference(a: &[f64; 7], b: &[f64; 7]) -> f64 {
         .map(|(x, y)| (x - y).abs())
         .fold(0.0, f64::max)
 }
-

@@ -254,11 +254,7 @@ impl FreeParameter for Redundant {
     /// The tangent of the self-motion at a configuration whose Jacobian is `jacobian`: the joint
     /// velocity with the held joint at 1 that keeps the tool still; `None` where the other six
     /// joints are singular.
-    fn tangent(
-        &self,
-        _q: &[f64; 7],
-        jacobian: &SMatrix<f64, 6, 7>,
-    ) -> Option<SMatrix<f64, 7, 1>> {
+    fn tangent(&self, _q: &[f64; 7], jacobian: &SMatrix<f64, 6, 7>) -> Option<SMatrix<f64, 7, 1>> {
         let held = self.held_index();
         let six = Matrix6::from_fn(|r, c| jacobian[(r, self.joint(c))]);
         let column: Vector6<f64> = jacobian.column(held).into_owned();
