@@ -1143,3 +1143,48 @@ fn jacobian_at_the_wrist_singularity_and_bad_input() {
     let error = run_err(&["jacobian", "kr210", "0", "0", "0"]);
     assert!(error.contains("6"), "{error}");
 }
+
+#[test]
+fn the_arm_angle_is_named_as_the_free_parameter() {
+    let q = [0.3, 0.5, -0.2, -1.2, 0.4, 1.1, 0.25];
+    let robot = robots::registry::find("iiwa14_arm_angle").unwrap();
+    assert_eq!(robot.redundancy().unwrap().joint, None);
+    let pose = dh_runtime::pose::to_position_quaternion(&robot.forward(&q).unwrap());
+    let pose: Vec<String> = pose.iter().map(|v| v.to_string()).collect();
+    let psi = dh_runtime::RedundantInverseKinematics::free_of(&robots::Iiwa14ArmAngle, &q);
+    let psi = psi.to_string();
+    let mut args = vec!["ik", "iiwa14_arm_angle", "--pose"];
+    args.extend(pose.iter().map(String::as_str));
+    args.extend(["--free", &psi]);
+    let text = run_ok(&args);
+    assert!(
+        text.contains("free parameter: the arm angle (the elbow's turn about the shoulder-wrist line"),
+        "{text}"
+    );
+    args.push("--json");
+    let out = json(&run_ok(&args));
+    assert_eq!(out["free"]["arm_angle"], true);
+    let found = out["solutions"].as_array().unwrap().iter().any(|solution| {
+        let joints = solution["joints"].as_array().unwrap();
+        joints
+            .iter()
+            .zip(&q)
+            .all(|(a, b)| (a.as_f64().unwrap() - b).abs() < 1e-9)
+    });
+    assert!(found, "{out}");
+    let out = json(&run_ok(&[
+        "check",
+        "iiwa14_arm_angle",
+        "--samples",
+        "300",
+        "--json",
+    ]));
+    assert_eq!(out["inverse"]["misses"], 0, "{out}");
+    assert_eq!(out["inverse"]["errors"], 0, "{out}");
+    assert_eq!(out["inverse"]["outside_limits"], 0, "{out}");
+    let shown = run_ok(&["show", "iiwa14_arm_angle"]);
+    assert!(
+        shown.contains("Closed-form IK with the arm angle free (S-R-S)"),
+        "{shown}"
+    );
+}

@@ -53,12 +53,12 @@ pub struct Redundant {
 pub trait Verify7: Fn(&[(f64, f64); 7], &[f64; 7]) -> (Matrix3<f64>, Vector3<f64>) {}
 impl<F: Fn(&[(f64, f64); 7], &[f64; 7]) -> (Matrix3<f64>, Vector3<f64>)> Verify7 for F {}
 
-/// How many times [`Redundant::nearest`] steps the parameter at most.
+/// How many times [`FreeParameter::nearest`] steps the parameter at most.
 pub const NEAREST_STEPS: usize = 16;
-/// A step of the parameter (radians) below which [`Redundant::nearest`] stops.
+/// A step of the parameter (radians) below which [`FreeParameter::nearest`] stops.
 pub const CONVERGED_STEP: f64 = 1e-11;
 /// When the solution nearest the seed at the seed's own parameter value is farther than this from
-/// it (largest joint difference, radians), [`Redundant::nearest`] also tries the values
+/// it (largest joint difference, radians), [`FreeParameter::nearest`] also tries the values
 /// [`NEAREST_OFFSETS`] away.
 pub const BRANCH_MISSING: f64 = 0.2;
 /// The offsets of the parameter tried when the seed's branch is missing at its own value.
@@ -67,17 +67,17 @@ pub const NEAREST_OFFSETS: [f64; 24] = [
     0.055, 0.06, 0.08, 0.1, 0.15, 0.2, 0.3, 0.45, 0.65, 0.9,
 ];
 /// How near the seed (largest joint difference, radians) another solution at the start value
-/// must be for [`Redundant::nearest`] to search from it too (up to [`MORE_STARTS`] of them).
+/// must be for [`FreeParameter::nearest`] to search from it too (up to [`MORE_STARTS`] of them).
 pub const RUNNER_UP: f64 = 0.5;
-/// How many other solutions at the start value [`Redundant::nearest`] searches from at most.
+/// How many other solutions at the start value [`FreeParameter::nearest`] searches from at most.
 pub const MORE_STARTS: usize = 3;
 /// How far apart (largest joint difference, radians) two solutions at one parameter value may be
-/// for [`Redundant::nearest`] to try the other's branch too (two branches meeting at a fold).
+/// for [`FreeParameter::nearest`] to try the other's branch too (two branches meeting at a fold).
 pub const FOLD_NEIGHBOUR: f64 = 0.1;
-/// How close (radians) [`Redundant::nearest`] aims at a joint limit the family runs into: its
+/// How close (radians) [`FreeParameter::nearest`] aims at a joint limit the family runs into: its
 /// first-order steps stop this far inside, so that the exact solution lands within the limits.
 pub const LIMIT_MARGIN: f64 = 1e-12;
-/// The parameter values [`Redundant::nearest`] tries over the held joint's range when neither the
+/// The parameter values [`FreeParameter::nearest`] tries over the held joint's range when neither the
 /// seed's own value nor the values [`NEAREST_OFFSETS`] away have a solution.
 pub const NEAREST_SCAN: usize = 64;
 
