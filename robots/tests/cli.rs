@@ -1158,7 +1158,9 @@ fn the_arm_angle_is_named_as_the_free_parameter() {
     args.extend(["--free", &psi]);
     let text = run_ok(&args);
     assert!(
-        text.contains("free parameter: the arm angle (the elbow's turn about the shoulder-wrist line"),
+        text.contains(
+            "free parameter: the arm angle (the elbow's turn about the shoulder-wrist line"
+        ),
         "{text}"
     );
     args.push("--json");
