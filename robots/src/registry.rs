@@ -264,6 +264,13 @@ pub trait Robot: Send + Sync {
         None
     }
 
+    /// The free parameter of the configuration `q` (see
+    /// [`RedundantInverseKinematics::free_of`](dh_runtime::RedundantInverseKinematics::free_of));
+    /// `None` for a robot without [`redundancy`](Self::redundancy) or a `q` of the wrong length.
+    fn free_of(&self, _q: &[f64]) -> Option<f64> {
+        None
+    }
+
     /// Every solution within the joint limits with the free parameter at `free` (see
     /// [`RedundantInverseKinematics::inverse_at`](dh_runtime::RedundantInverseKinematics::inverse_at));
     /// [`IkError::NotSupported`] for a robot without [`redundancy`](Self::redundancy).
@@ -433,6 +440,7 @@ macro_rules! redundant {
                     reference: crate::$ty::IK_PLAN.reference,
                     range: crate::$ty::IK_PLAN.range(),
                 },
+                free_of: |q| dh_runtime::RedundantInverseKinematics::free_of(&crate::$ty, q),
                 at: |pose, free| {
                     let solutions = dh_runtime::RedundantInverseKinematics::inverse_at(
                         &crate::$ty,
@@ -480,6 +488,7 @@ macro_rules! arm_angle {
                     reference: dh_runtime::RedundantInverseKinematics::reference(&crate::$ty),
                     range: crate::$ty::IK_PLAN.range(),
                 },
+                free_of: |q| dh_runtime::RedundantInverseKinematics::free_of(&crate::$ty, q),
                 at: |pose, free| {
                     let solutions = dh_runtime::RedundantInverseKinematics::inverse_at(
                         &crate::$ty,

@@ -292,7 +292,7 @@ pub fn inverse(input: &Input) {
 /// `inverse` of `pose`: every solution checked; a closed form must solve a pose reached from
 /// `source`, joints within the limits. A redundant arm's `inverse` holds its free joint at the
 /// reference value, where a reachable pose may have no solution: it must solve the pose with the
-/// free joint at the source's own value (`inverse_at`).
+/// free parameter at the source's own value (`free_of`, `inverse_at`).
 fn every_solution(robot: &dyn Robot, pose: &Isometry3<f64>, source: Option<&[f64]>, closed: bool) {
     let redundancy = robot.redundancy();
     let must_solve = closed && source.is_some() && redundancy.is_none();
@@ -304,8 +304,8 @@ fn every_solution(robot: &dyn Robot, pose: &Isometry3<f64>, source: Option<&[f64
         source,
         must_solve,
     );
-    if let (Some(redundancy), Some(source)) = (redundancy, source) {
-        let at = robot.inverse_at(pose, source[redundancy.joint]);
+    if let (Some(free), Some(source)) = (source.and_then(|q| robot.free_of(q)), source) {
+        let at = robot.inverse_at(pose, free);
         solved_or_refused(robot, "inverse_at", at, pose, Some(source), true);
     }
 }

@@ -102,6 +102,8 @@ pub(super) struct RedundantFns {
     pub(super) redundancy: Redundancy,
     /// `RedundantInverseKinematics::inverse_at`.
     pub(super) at: InverseAt,
+    /// `RedundantInverseKinematics::free_of`.
+    pub(super) free_of: fn(&[f64; 7]) -> f64,
     /// `check::inverse_redundant` on the robot.
     pub(super) check: fn(&Chain, usize, u64) -> Result<InverseCheck, JointCountMismatch>,
 }
@@ -231,6 +233,12 @@ impl<const N: usize, K: InverseKinematics<N> + Jacobian<N> + Send + Sync> Robot 
 
     fn redundancy(&self) -> Option<Redundancy> {
         self.redundant.as_ref().map(|r| r.redundancy)
+    }
+
+    fn free_of(&self, q: &[f64]) -> Option<f64> {
+        let redundant = self.redundant.as_ref()?;
+        let q: &[f64; 7] = q.try_into().ok()?;
+        Some((redundant.free_of)(q))
     }
 
     fn inverse_at(&self, pose: &Isometry3<f64>, free: f64) -> Result<Vec<Vec<f64>>, RobotError> {

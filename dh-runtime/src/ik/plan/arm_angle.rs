@@ -233,7 +233,7 @@ impl ArmAngle {
         let v = self.upper_and_forearm(sc(3));
         let d = shoulder * v;
         let length = d.norm();
-        if !(length > 0.0) {
+        if length.is_nan() || length <= 0.0 {
             return if q.iter().all(|x| x.is_finite()) {
                 0.0
             } else {
@@ -297,7 +297,7 @@ impl ArmAngle {
         };
         let elbow_count = if elbows[0] == elbows[1] { 1 } else { 2 };
         let length = math::sqrt(length2);
-        if !(length > 0.0) {
+        if length.is_nan() || length <= 0.0 {
             return Err(no_reference());
         }
         let u = d / length;
@@ -402,7 +402,7 @@ impl ArmAngle {
             null[j] = sign * minor.determinant();
         }
         let largest = null.amax();
-        if !(largest > 0.0) {
+        if largest.is_nan() || largest <= 0.0 {
             return None;
         }
         null /= largest;
@@ -411,7 +411,7 @@ impl ArmAngle {
         let behind: [f64; 7] = core::array::from_fn(|j| q[j] - h * null[j]);
         let rate =
             super::super::angles::wrap(self.free_of(&ahead) - self.free_of(&behind)) / (2.0 * h);
-        if !(rate.abs() > 1e-9) || !rate.is_finite() {
+        if !rate.is_finite() || rate.abs() <= 1e-9 {
             return None;
         }
         Some(null / rate)
@@ -477,9 +477,9 @@ fn push<const C: usize>(
     let (found_rotation, found_translation) = verify(sin_cos, &first);
     let angle2 = 0.5 * (found_rotation - rotation).norm_squared();
     let position2 = (found_translation - translation).norm_squared();
-    if !(position2 <= VERIFY_POSITION_TOLERANCE * VERIFY_POSITION_TOLERANCE
-        && angle2 <= VERIFY_ANGLE_TOLERANCE * VERIFY_ANGLE_TOLERANCE)
-    {
+    let reproduces = position2 <= VERIFY_POSITION_TOLERANCE * VERIFY_POSITION_TOLERANCE
+        && angle2 <= VERIFY_ANGLE_TOLERANCE * VERIFY_ANGLE_TOLERANCE;
+    if !reproduces {
         failures.record_inaccurate(position2, angle2);
         return;
     }
