@@ -77,6 +77,23 @@ pub(super) fn six_joints_regular(robot: &impl Jacobian<7>, held: usize, q: &[f64
     six.singular_values().min() >= SIX_JOINTS_SINGULAR
 }
 
+/// Whether an S-R-S arm with the arm angle free is away from its singularities at `q`: its
+/// Jacobian's smallest singular value (the stretched elbow) and the volumes spanned by the
+/// shoulder's and the wrist's axes (axes 1 and 3, or 5 and 7, in line) are at least
+/// [`SIX_JOINTS_SINGULAR`]; there the source is recovered only to about the square root of the
+/// rounding, or a joint is left to the seed.
+pub(super) fn arm_regular(robot: &impl Jacobian<7>, q: &[f64; 7]) -> bool {
+    let jacobian = robot.jacobian(q);
+    let axis = |j: usize| {
+        dh_runtime::nalgebra::Vector3::new(jacobian[(3, j)], jacobian[(4, j)], jacobian[(5, j)])
+    };
+    let spanned = |a: usize| axis(a).dot(&axis(a + 1).cross(&axis(a + 2))).abs();
+    let square = jacobian * jacobian.transpose();
+    spanned(0) >= SIX_JOINTS_SINGULAR
+        && spanned(4) >= SIX_JOINTS_SINGULAR
+        && square.symmetric_eigenvalues().min() >= SIX_JOINTS_SINGULAR * SIX_JOINTS_SINGULAR
+}
+
 /// A generated 7-joint robot's `inverse_at`, its solutions as vectors.
 pub(super) type InverseAt = fn(&Isometry3<f64>, f64) -> Result<Vec<Vec<f64>>, IkError>;
 
@@ -85,6 +102,8 @@ pub(super) struct RedundantFns {
     pub(super) redundancy: Redundancy,
     /// `RedundantInverseKinematics::inverse_at`.
     pub(super) at: InverseAt,
+    /// `RedundantInverseKinematics::free_of`.
+    pub(super) free_of: fn(&[f64; 7]) -> f64,
     /// `check::inverse_redundant` on the robot.
     pub(super) check: fn(&Chain, usize, u64) -> Result<InverseCheck, JointCountMismatch>,
 }
@@ -214,6 +233,12 @@ impl<const N: usize, K: InverseKinematics<N> + Jacobian<N> + Send + Sync> Robot 
 
     fn redundancy(&self) -> Option<Redundancy> {
         self.redundant.as_ref().map(|r| r.redundancy)
+    }
+
+    fn free_of(&self, q: &[f64]) -> Option<f64> {
+        let redundant = self.redundant.as_ref()?;
+        let q: &[f64; 7] = q.try_into().ok()?;
+        Some((redundant.free_of)(q))
     }
 
     fn inverse_at(&self, pose: &Isometry3<f64>, free: f64) -> Result<Vec<Vec<f64>>, RobotError> {
