@@ -195,10 +195,12 @@ where
          closer than ours), worst position {worst_position:e} m",
         description.name
     );
-    // The search is local: where the family folds back in the parameter or two branches come
-    // close (near singularities of the six joints) it can stop at a farther point; rarely.
+    // The search is local: where two branches come close (near singularities of the six
+    // joints) or a joint limit cuts the seed's branch, it can end on a farther branch than the
+    // numeric solver's: 118 of 99 999 seeds on the iiwa, 172 of 100 000 on the Panda (0.12 %,
+    // 0.17 %; the search over the parameter alone, before the joint-space start: about 0.5 %).
     assert!(
-        numeric_closer * 100 <= compared && source_closer * 100 <= checked,
+        numeric_closer * 400 <= compared && source_closer * 100 <= checked,
         "{}: the numeric solver was closer {numeric_closer} times in {compared} (first: {}), \
          the source {source_closer} times in {checked}",
         description.name,

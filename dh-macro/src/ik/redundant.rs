@@ -138,9 +138,10 @@ pub fn emit(
             }
 
             /// The solution closest to `current` over the whole family (every joint weighted 1):
-            /// a search over the free parameter seeded at `free_of(current)`, every candidate an
-            /// exact closed-form solution within the limits (see
-            /// `dh_runtime::ik::plan::Redundant::nearest`).
+            /// the family's point nearest `current` found in joint space with the generated
+            /// Jacobian, snapped onto the closed form at its free parameter (else a search over the
+            /// free parameter seeded at `free_of(current)`); the answer is an exact closed-form
+            /// solution within the limits (see `dh_runtime::ik::plan::Redundant::nearest`).
             #[inline]
             fn inverse_nearest(
                 &self,
@@ -149,6 +150,7 @@ pub fn emit(
             ) -> ::core::result::Result<[f64; 7], ::dh_runtime::IkError> {
                 const PLAN: ::dh_runtime::__private::Redundant = #ident::IK_PLAN;
                 PLAN.nearest(
+                    pose,
                     current,
                     |free: f64, solutions: &mut ::dh_runtime::Solutions<7, #most_literal>| {
                         Self::inverse_at_into(
@@ -159,7 +161,7 @@ pub fn emit(
                             solutions,
                         )
                     },
-                    |q: &[f64; 7]| ::dh_runtime::Jacobian::jacobian(self, q),
+                    |q: &[f64; 7]| ::dh_runtime::Jacobian::forward_with_jacobian(self, q),
                 )
             }
         }

@@ -28,6 +28,7 @@
 
 mod families;
 mod position_only;
+mod projection;
 mod redundant;
 mod refine;
 mod sink;
@@ -50,9 +51,13 @@ use nalgebra::{Isometry3, Matrix3, Vector3};
 
 pub use families::{Branch, BranchSide, Family, Parallel, Spherical};
 pub use position_only::most_position_solutions;
+pub use projection::{
+    nearest_on_family, CURVATURE_TRUST, LONGEST_SLIDE, PROJECTION_CONVERGED, PROJECTION_ITERATIONS,
+    RANK_PIVOT,
+};
 pub use redundant::{
     Held, Redundant, Verify7, BRANCH_MISSING, CONVERGED_STEP, FOLD_NEIGHBOUR, LIMIT_MARGIN,
-    MORE_STARTS, NEAREST_OFFSETS, NEAREST_SCAN, NEAREST_STEPS, RUNNER_UP,
+    MORE_STARTS, NEAREST_OFFSETS, NEAREST_SCAN, NEAREST_STEPS, RUNNER_UP, SNAP_TOLERANCE,
 };
 pub use sink::{
     Mode, LIMIT_SNAP, SNAPPED_TOLERANCE, VERIFY_ANGLE_TOLERANCE, VERIFY_POSITION_TOLERANCE,

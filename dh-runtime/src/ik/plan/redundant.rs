@@ -11,12 +11,14 @@
 //!
 //! The one-parameter family of solutions of a pose is indexed by the held joint's value:
 //! [`Redundant::solve_at_into`] gives every solution at one value, [`Redundant::nearest`] the
-//! closest solution to a configuration over the whole family (a 1D search over the value).
+//! closest solution to a configuration over the whole family (found in joint space, then snapped
+//! onto the closed form; else a 1D search over the value).
 
 use alloc::borrow::Cow;
 
 use nalgebra::{Isometry3, Matrix3, Matrix6, SMatrix, Vector3, Vector6};
 
+use super::projection::nearest_on_family;
 use super::{Mode, Plan};
 use crate::{trig, IkError, Limits, Solutions};
 
@@ -53,12 +55,16 @@ pub struct Redundant {
 pub trait Verify7: Fn(&[(f64, f64); 7], &[f64; 7]) -> (Matrix3<f64>, Vector3<f64>) {}
 impl<F: Fn(&[(f64, f64); 7], &[f64; 7]) -> (Matrix3<f64>, Vector3<f64>)> Verify7 for F {}
 
-/// How many times [`Redundant::nearest`] steps the parameter at most.
+/// How far (largest joint difference, radians) the closed-form solution may be from the joint-space
+/// point [`Redundant::nearest`] found for it to be that point's solution: the point is on the
+/// family to rounding, so only a different branch is farther.
+pub const SNAP_TOLERANCE: f64 = 1e-7;
+/// How many times [`Redundant::search`] steps the parameter at most.
 pub const NEAREST_STEPS: usize = 16;
-/// A step of the parameter (radians) below which [`Redundant::nearest`] stops.
+/// A step of the parameter (radians) below which [`Redundant::search`] stops.
 pub const CONVERGED_STEP: f64 = 1e-11;
 /// When the solution nearest the seed at the seed's own parameter value is farther than this from
-/// it (largest joint difference, radians), [`Redundant::nearest`] also tries the values
+/// it (largest joint difference, radians), [`Redundant::search`] also tries the values
 /// [`NEAREST_OFFSETS`] away.
 pub const BRANCH_MISSING: f64 = 0.2;
 /// The offsets of the parameter tried when the seed's branch is missing at its own value.
@@ -67,17 +73,17 @@ pub const NEAREST_OFFSETS: [f64; 24] = [
     0.055, 0.06, 0.08, 0.1, 0.15, 0.2, 0.3, 0.45, 0.65, 0.9,
 ];
 /// How near the seed (largest joint difference, radians) another solution at the start value
-/// must be for [`Redundant::nearest`] to search from it too (up to [`MORE_STARTS`] of them).
+/// must be for [`Redundant::search`] to search from it too (up to [`MORE_STARTS`] of them).
 pub const RUNNER_UP: f64 = 0.5;
-/// How many other solutions at the start value [`Redundant::nearest`] searches from at most.
+/// How many other solutions at the start value [`Redundant::search`] searches from at most.
 pub const MORE_STARTS: usize = 3;
 /// How far apart (largest joint difference, radians) two solutions at one parameter value may be
-/// for [`Redundant::nearest`] to try the other's branch too (two branches meeting at a fold).
+/// for [`Redundant::search`] to try the other's branch too (two branches meeting at a fold).
 pub const FOLD_NEIGHBOUR: f64 = 0.1;
-/// How close (radians) [`Redundant::nearest`] aims at a joint limit the family runs into: its
+/// How close (radians) [`Redundant::search`] aims at a joint limit the family runs into: its
 /// first-order steps stop this far inside, so that the exact solution lands within the limits.
 pub const LIMIT_MARGIN: f64 = 1e-12;
-/// The parameter values [`Redundant::nearest`] tries over the held joint's range when neither the
+/// The parameter values [`Redundant::search`] tries over the held joint's range when neither the
 /// seed's own value nor the values [`NEAREST_OFFSETS`] away have a solution.
 pub const NEAREST_SCAN: usize = 64;
 
@@ -226,25 +232,115 @@ impl Redundant {
     }
 
     /// A solution of `pose` close to `current` over the whole one-parameter family (squared joint
-    /// distance, every joint weighted 1): a local search over the held joint's value, seeded at
-    /// `free_of(current)` moved into its limits. `solve` gives every solution at a value (exact,
-    /// verified); the search starts from the nearest of them (and the others within
-    /// [`RUNNER_UP`]), steps the value by Gauss–Newton and then Newton with a secant derivative
-    /// on the distance along the self-motion, whose tangent comes from `jacobian` (the base-frame
-    /// Jacobian), stops short of the limits the family runs into ([`LIMIT_MARGIN`]), keeps a step
-    /// only when the nearest solution at the new value is not farther (else halves it, up to three
-    /// times), and at the end tries the branch that meets the found one at a fold
-    /// ([`FOLD_NEIGHBOUR`]). When the seed's branch is missing at its value (outside the limits
-    /// there) the values [`NEAREST_OFFSETS`] away are tried, and when nothing has a solution there
-    /// [`NEAREST_SCAN`] values over the range.
+    /// distance, every joint weighted 1), every candidate an exact closed-form solution from
+    /// `solve` (every solution at a value of the held joint, verified) and within the limits.
     ///
-    /// Being local, it can stop at a farther point where the family folds back in the parameter
-    /// or two branches come close (near singularities of the six joints): the tests measure how
-    /// often the numeric solver from the same seed lands closer (about 0.5 % of random seeds).
+    /// First the point of the family where the distance to `current` is stationary is found in
+    /// joint space from `forward_with_jacobian` (the tool pose and the base-frame Jacobian; see
+    /// [`nearest_on_family`]): the numeric solver's projection of `current` onto the family,
+    /// continued along it by Newton on the distance's slope. The closed form at that point's
+    /// held-joint value then gives the answer: its solution nearest that point, when within
+    /// [`SNAP_TOLERANCE`] of it (one `solve`). The other solutions there within [`RUNNER_UP`]
+    /// of `current` (up to [`MORE_STARTS`]; only near singularities of the six joints, where
+    /// branches come close) are followed along their own branches the same way, and the nearest
+    /// of all is returned. Where a branch's stationary point lies beyond a joint limit, its
+    /// point is where it meets the limit. When the first point fails (the Jacobian loses rank,
+    /// the iteration does not converge, no closed-form solution is there) a search over the held
+    /// joint's value, seeded at `free_of(current)`: see [`search`](Self::search).
     ///
     /// Errors: a non-finite `current` is [`IkError::InvalidJoints`]; when no value tried has a
     /// solution, the error `solve` gave at the seed's value (which names the blocking joint).
     pub fn nearest<const C: usize>(
+        &self,
+        pose: &Isometry3<f64>,
+        current: &[f64; 7],
+        mut solve: impl FnMut(f64, &mut Solutions<7, C>) -> Result<(), IkError>,
+        forward_with_jacobian: impl Fn(&[f64; 7]) -> (Isometry3<f64>, SMatrix<f64, 6, 7>),
+    ) -> Result<[f64; 7], IkError> {
+        if !current.iter().all(|x| x.is_finite()) {
+            return Err(IkError::InvalidJoints {
+                reason: Cow::Borrowed("`current` has a non-finite value"),
+            });
+        }
+        let limits = self.joint_limits();
+        let mut set = Solutions::<7, C>::new();
+        let start = nearest_on_family(current, current, pose, &limits, &forward_with_jacobian);
+        if let Some(mut best) = start.and_then(|point| self.snap(&point, &mut solve, &mut set)) {
+            // Near the six joints' singularities branches come close: the other solutions near
+            // the seed at the found value lead to their own branches' nearest points.
+            let mut others = [[0.0; 7]; MORE_STARTS];
+            let mut count = 0;
+            for q in set.iter() {
+                if count < MORE_STARTS
+                    && max_difference(q, &best) > 1e-9
+                    && max_difference(q, current) <= RUNNER_UP
+                {
+                    others[count] = *q;
+                    count += 1;
+                }
+            }
+            let mut distance = squared_distance(&best, current);
+            for other in &others[..count] {
+                let point =
+                    nearest_on_family(current, other, pose, &limits, &forward_with_jacobian);
+                if let Some(found) = point.and_then(|point| self.snap(&point, &mut solve, &mut set))
+                {
+                    let d = squared_distance(&found, current);
+                    if d < distance {
+                        (distance, best) = (d, found);
+                    }
+                }
+            }
+            return Ok(best);
+        }
+        self.search(current, solve, |q: &[f64; 7]| forward_with_jacobian(q).1)
+    }
+
+    /// The limits of the seven joints, in the description's order.
+    fn joint_limits(&self) -> [Option<Limits>; 7] {
+        core::array::from_fn(|j| match (self.held, j) {
+            (Held::First, 0) | (Held::Last, 6) => self.limits,
+            (Held::First, j) => self.plan.limits[j - 1],
+            (Held::Last, j) => self.plan.limits[j],
+        })
+    }
+
+    /// The closed-form solution nearest `point` (a configuration on the family, up to rounding)
+    /// at its held-joint value, if one is within [`SNAP_TOLERANCE`] of it;
+    /// `set` holds every solution at that value afterwards.
+    fn snap<const C: usize>(
+        &self,
+        point: &[f64; 7],
+        solve: &mut impl FnMut(f64, &mut Solutions<7, C>) -> Result<(), IkError>,
+        set: &mut Solutions<7, C>,
+    ) -> Option<[f64; 7]> {
+        let free = self.free_of(point);
+        let (lower, upper) = self.range();
+        if !(lower..=upper).contains(&free) {
+            return None;
+        }
+        set.clear();
+        solve(free, set).ok()?;
+        let found = set.nearest(point, &[1.0; 7])?;
+        (max_difference(&found, point) <= SNAP_TOLERANCE).then_some(found)
+    }
+
+    /// The search of [`nearest`](Self::nearest) when the joint-space start fails: a local search
+    /// over the held joint's value, seeded at `free_of(current)` moved into its limits. The search
+    /// starts from the nearest solution there (and the others within [`RUNNER_UP`]), steps the
+    /// value by Gauss–Newton and then Newton with a secant derivative on the distance along the
+    /// self-motion, whose tangent comes from `jacobian` (the base-frame Jacobian), stops short of
+    /// the limits the family runs into ([`LIMIT_MARGIN`]), keeps a step only when the nearest
+    /// solution at the new value is not farther (else halves it, up to three times), and at the
+    /// end tries the branch that meets the found one at a fold ([`FOLD_NEIGHBOUR`]). When the
+    /// seed's branch is missing at its value (outside the limits there) the values
+    /// [`NEAREST_OFFSETS`] away are tried, and when nothing has a solution there [`NEAREST_SCAN`]
+    /// values over the range.
+    ///
+    /// Being local, it can stop at a farther point where the family folds back in the parameter
+    /// or two branches come close (near singularities of the six joints). Errors as
+    /// [`nearest`](Self::nearest).
+    pub fn search<const C: usize>(
         &self,
         current: &[f64; 7],
         mut solve: impl FnMut(f64, &mut Solutions<7, C>) -> Result<(), IkError>,
@@ -357,7 +453,7 @@ impl Redundant {
         Ok(best.1)
     }
 
-    /// The local search of [`nearest`](Self::nearest) from `best` (squared distance to `current`
+    /// The local search of [`search`](Self::search) from `best` (squared distance to `current`
     /// and the solution): steps of the held joint's value along the tracked branch.
     fn descend<const C: usize>(
         &self,
