@@ -146,7 +146,7 @@ fn row_basis(jacobian: &SMatrix<f64, 6, 7>) -> Option<([Column7; 6], [[f64; 6]; 
             }
         }
         let norm = row.norm();
-        if !(norm >= RANK_PIVOT) {
+        if norm.is_nan() || norm < RANK_PIVOT {
             return None;
         }
         lower[i][i] = norm;
