@@ -34,7 +34,7 @@ pub struct Iiwa14;
 /// about the shoulder-wrist line from the plane of the solution with joint 3 at 0
 /// (`RedundantInverseKinematics<7>`).
 #[derive(dh_macro::Kinematics)]
-#[dh(file = "iiwa14_arm_angle.yaml")]
+#[dh(file = "iiwa14_arm_angle.yaml", generated_source)]
 pub struct Iiwa14ArmAngle;
 
 /// The Franka Emika Panda (`panda.yaml`, modified DH convention, 7 joints): closed-form IK with

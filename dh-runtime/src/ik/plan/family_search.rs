@@ -308,11 +308,11 @@ pub trait FreeParameter {
     }
 }
 
-fn squared_distance(a: &[f64; 7], b: &[f64; 7]) -> f64 {
+pub(super) fn squared_distance(a: &[f64; 7], b: &[f64; 7]) -> f64 {
     a.iter().zip(b).map(|(x, y)| (x - y) * (x - y)).sum()
 }
 
-fn max_difference(a: &[f64; 7], b: &[f64; 7]) -> f64 {
+pub(super) fn max_difference(a: &[f64; 7], b: &[f64; 7]) -> f64 {
     a.iter()
         .zip(b)
         .map(|(x, y)| (x - y).abs())

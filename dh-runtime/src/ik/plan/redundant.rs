@@ -10,13 +10,16 @@
 //! the 6-joint geometry with its value, so it is refused when the plan is built.
 //!
 //! The one-parameter family of solutions of a pose is indexed by the held joint's value:
-//! [`Redundant::solve_at_into`] gives every solution at one value, [`FreeParameter::nearest`] the
-//! closest solution to a configuration over the whole family (a 1D search over the value).
+//! [`Redundant::solve_at_into`] gives every solution at one value, [`Redundant::nearest`] the
+//! closest solution to a configuration over the whole family (found in joint space, then snapped
+//! onto the closed form; else [`FreeParameter::nearest`], a 1D search over the value).
 
 use alloc::borrow::Cow;
 
 use nalgebra::{Isometry3, Matrix3, Matrix6, SMatrix, Vector3, Vector6};
 
+use super::family_search::{max_difference, squared_distance};
+use super::projection::nearest_on_family;
 use super::{FreeParameter, Mode, Plan};
 use crate::{trig, IkError, Limits, Solutions};
 
@@ -53,6 +56,10 @@ pub struct Redundant {
 pub trait Verify7: Fn(&[(f64, f64); 7], &[f64; 7]) -> (Matrix3<f64>, Vector3<f64>) {}
 impl<F: Fn(&[(f64, f64); 7], &[f64; 7]) -> (Matrix3<f64>, Vector3<f64>)> Verify7 for F {}
 
+/// How far (largest joint difference, radians) the closed-form solution may be from the joint-space
+/// point [`Redundant::nearest`] found for it to be that point's solution: the point is on the
+/// family to rounding, so only a different branch is farther.
+pub const SNAP_TOLERANCE: f64 = 1e-7;
 /// How many times [`FreeParameter::nearest`] steps the parameter at most.
 pub const NEAREST_STEPS: usize = 16;
 /// A step of the parameter (radians) below which [`FreeParameter::nearest`] stops.
@@ -223,6 +230,105 @@ impl Redundant {
         );
         let point = Vector3::new(self.point[0], self.point[1], self.point[2]);
         (rotation, point - rotation * point)
+    }
+}
+
+/// The search of the family nearest a configuration.
+impl Redundant {
+    /// A solution of `pose` close to `current` over the whole one-parameter family (squared joint
+    /// distance, every joint weighted 1), every candidate an exact closed-form solution from
+    /// `solve` (every solution at a value of the held joint, verified) and within the limits.
+    ///
+    /// First the point of the family where the distance to `current` is stationary is found in
+    /// joint space from `forward_with_jacobian` (the tool pose and the base-frame Jacobian; see
+    /// [`nearest_on_family`]): the numeric solver's projection of `current` onto the family,
+    /// continued along it by Newton on the distance's slope. The closed form at that point's
+    /// held-joint value then gives the answer: its solution nearest that point, when within
+    /// [`SNAP_TOLERANCE`] of it (one `solve`). The other solutions there within [`RUNNER_UP`]
+    /// of `current` (up to [`MORE_STARTS`]; only near singularities of the six joints, where
+    /// branches come close) are followed along their own branches the same way, and the nearest
+    /// of all is returned. Where a branch's stationary point lies beyond a joint limit, its
+    /// point is where it meets the limit. When the first point fails (the Jacobian loses rank,
+    /// the iteration does not converge, no closed-form solution is there) a search over the held
+    /// joint's value, seeded at `free_of(current)`: see [`FreeParameter::nearest`].
+    ///
+    /// Errors: a non-finite `current` is [`IkError::InvalidJoints`]; when no value tried has a
+    /// solution, the error `solve` gave at the seed's value (which names the blocking joint).
+    pub fn nearest<const C: usize>(
+        &self,
+        pose: &Isometry3<f64>,
+        current: &[f64; 7],
+        mut solve: impl FnMut(f64, &mut Solutions<7, C>) -> Result<(), IkError>,
+        forward_with_jacobian: impl Fn(&[f64; 7]) -> (Isometry3<f64>, SMatrix<f64, 6, 7>),
+    ) -> Result<[f64; 7], IkError> {
+        if !current.iter().all(|x| x.is_finite()) {
+            return Err(IkError::InvalidJoints {
+                reason: Cow::Borrowed("`current` has a non-finite value"),
+            });
+        }
+        let limits = self.joint_limits();
+        let mut set = Solutions::<7, C>::new();
+        let start = nearest_on_family(current, current, pose, &limits, &forward_with_jacobian);
+        if let Some(mut best) = start.and_then(|point| self.snap(&point, &mut solve, &mut set)) {
+            // Near the six joints' singularities branches come close: the other solutions near
+            // the seed at the found value lead to their own branches' nearest points.
+            let mut others = [[0.0; 7]; MORE_STARTS];
+            let mut count = 0;
+            for q in set.iter() {
+                if count < MORE_STARTS
+                    && max_difference(q, &best) > 1e-9
+                    && max_difference(q, current) <= RUNNER_UP
+                {
+                    others[count] = *q;
+                    count += 1;
+                }
+            }
+            let mut distance = squared_distance(&best, current);
+            for other in &others[..count] {
+                let point =
+                    nearest_on_family(current, other, pose, &limits, &forward_with_jacobian);
+                if let Some(found) = point.and_then(|point| self.snap(&point, &mut solve, &mut set))
+                {
+                    let d = squared_distance(&found, current);
+                    if d < distance {
+                        (distance, best) = (d, found);
+                    }
+                }
+            }
+            return Ok(best);
+        }
+        FreeParameter::nearest(self, current, solve, |q: &[f64; 7]| {
+            forward_with_jacobian(q).1
+        })
+    }
+
+    /// The limits of the seven joints, in the description's order.
+    fn joint_limits(&self) -> [Option<Limits>; 7] {
+        core::array::from_fn(|j| match (self.held, j) {
+            (Held::First, 0) | (Held::Last, 6) => self.limits,
+            (Held::First, j) => self.plan.limits[j - 1],
+            (Held::Last, j) => self.plan.limits[j],
+        })
+    }
+
+    /// The closed-form solution nearest `point` (a configuration on the family, up to rounding)
+    /// at its held-joint value, if one is within [`SNAP_TOLERANCE`] of it;
+    /// `set` holds every solution at that value afterwards.
+    fn snap<const C: usize>(
+        &self,
+        point: &[f64; 7],
+        solve: &mut impl FnMut(f64, &mut Solutions<7, C>) -> Result<(), IkError>,
+        set: &mut Solutions<7, C>,
+    ) -> Option<[f64; 7]> {
+        let free = self.free_of(point);
+        let (lower, upper) = self.range();
+        if !(lower..=upper).contains(&free) {
+            return None;
+        }
+        set.clear();
+        solve(free, set).ok()?;
+        let found = set.nearest(point, &[1.0; 7])?;
+        (max_difference(&found, point) <= SNAP_TOLERANCE).then_some(found)
     }
 }
 
