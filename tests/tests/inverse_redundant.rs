@@ -333,3 +333,67 @@ fn errors_are_typed() {
         Err(IkError::InvalidPose { .. })
     ));
 }
+
+/// Near the stretched elbow (joint 4 within 1e-8 of 0, or at it) the shoulder–wrist distance gives
+/// joint 4 only to √(rounding), and the shoulder lies on axis 5 within that times the upper arm:
+/// the generated code and the plan built at run time must still reproduce the pose within the
+/// fuzz contract's 1e-10 (they missed it by up to 2e-8 m: `fuzz_regressions/inverse/
+/// iiwa14_stretched_elbow_inverse_at_misses_by_1.7e-8`).
+#[test]
+fn iiwa14_stretched_elbow_is_exact() {
+    use dh_runtime::ik::plan::{Mode, Redundant};
+    use dh_runtime::{FixedChain, Solutions};
+    let description = &Iiwa14::DESCRIPTION;
+    let plan = Redundant::build(description).unwrap();
+    let chain = FixedChain::<7>::from_description(description).unwrap();
+    let verify = |_: &[(f64, f64); 7], q: &[f64; 7]| {
+        let pose = chain.forward(q);
+        (
+            pose.rotation.to_rotation_matrix().into_inner(),
+            pose.translation.vector,
+        )
+    };
+    let offsets = [0.0, 1e-15, 1e-12, 1e-10, 3e-9, 1e-8, 2.7e-8, 1e-7];
+    let mut rng = SplitMix64::new(77);
+    let (mut checked, mut unsolved) = (0, 0);
+    while checked < 2_000 {
+        let mut source = random_joints(description, &mut rng);
+        let sign = if checked % 2 == 0 { 1.0 } else { -1.0 };
+        source[3] = sign * offsets[checked % offsets.len()];
+        // Away from the wrist's and the shoulder's singularities (q6, q2 at 0), which are not
+        // what this checks.
+        if source[5].abs() < 1e-2 || source[1].abs() < 1e-2 {
+            continue;
+        }
+        checked += 1;
+        let pose = Iiwa14.forward(&source);
+        // Still open (robots/fuzz/open/README.md): near the fold joints 3 and 5 trade along a
+        // family the pose fixes only to rounding, and the member the plan takes can lie outside
+        // joint 3's or 1's limits; farther off the fold (1e-7) a branch can still miss.
+        let Ok(generated) = Iiwa14.inverse_at(&pose, source[6]) else {
+            unsolved += 1;
+            continue;
+        };
+        let mut runtime = Solutions::<7, { Iiwa14::MOST_SOLUTIONS }>::new();
+        plan.solve_at_into(
+            &pose,
+            source[6],
+            &[0.0; 7],
+            Mode::Every,
+            &mut runtime,
+            verify,
+            |j| description.joints[j].name.clone(),
+        )
+        .unwrap_or_else(|e| panic!("runtime plan: {source:?}: {e}"));
+        assert_eq!(generated.len(), runtime.len(), "{source:?}");
+        for q in generated.iter().chain(runtime.iter()) {
+            let (position, angle) = pose_error(&chain.forward(q), &pose);
+            assert!(
+                position <= 1e-10 && angle <= 1e-10,
+                "{source:?}: {q:?} misses by {position:e} m, {angle:e} rad"
+            );
+        }
+    }
+    // 7 of the 2 000 when this was written.
+    assert!(unsolved <= 20, "{unsolved} of {checked} unsolved");
+}

@@ -582,18 +582,47 @@ impl Position {
                 let inverse = 1.0 / (1.0 - dot12 * dot12);
                 let along_b = dot(axis1, &b);
                 for (first, (q3, a)) in thirds[..count].iter().enumerate() {
-                    let along_a = dot(axis2, a);
-                    let alpha = (along_b - scale(*dot12, along_a)) * inverse;
+                    let (mut q3, mut a) = (*q3, *a);
+                    let mut along_a = dot(axis2, &a);
+                    let mut alpha = (along_b - scale(*dot12, along_a)) * inverse;
+                    if let Third::Revolute {
+                        axis,
+                        arm,
+                        centre: seen,
+                        ..
+                    } = third
+                    {
+                        // a on ω2 within √(rounding) (joint 3 at its fold, the stretched elbow
+                        // of the 7-joint arms): see `off_the_fold`.
+                        let needed2 = alpha * alpha * (1.0 - dot12 * dot12);
+                        let across_a2 = perpendicular(axis2, &a).norm_squared();
+                        if across_a2 < FOLD_NEAR * rho2 && across_a2 < needed2 {
+                            if let Some(shifted) =
+                                off_the_fold(axis, arm, seen, axis2, q3, needed2, rho2)
+                            {
+                                (q3, a) = shifted;
+                                along_a = dot(axis2, &a);
+                                alpha = (along_b - scale(*dot12, along_a)) * inverse;
+                            }
+                        }
+                    }
+                    let (q3, a) = (&q3, &a);
                     let beta = (along_a - scale(*dot12, along_b)) * inverse;
-                    let gamma2 = if *dot12 == 0.0 {
-                        // Orthogonal axes: |a|² − α² is |b ⟂ ω1|² (|a| = |b|), free of cancellation.
-                        perpendicular(axis1, &b).norm_squared() - beta * beta
+                    // z = α ω1 + β ω2 + γ ω1 × ω2 has |z ⟂ ω2|² = (α² + γ²)(1 − k²), which
+                    // must be |a ⟂ ω2|², and |z ⟂ ω1|² = (β² + γ²)(1 − k²), which must be
+                    // |b ⟂ ω1|²: either gives γ². |a| and |b| agree only up to rounding (joint
+                    // 3 set |a|), and the step not used for γ absorbs that mismatch over its
+                    // own length: z lands off its circle by mismatch / (2 |a ⟂ ω2|), or q1
+                    // turns it short of b by mismatch / (2 |b ⟂ ω1|). So γ comes from the
+                    // shorter of the two: a on ω2 within 1e-8 (a stretched elbow of a
+                    // spherical wrist at the shoulder, the 7-joint arms) would otherwise miss
+                    // the pose by 1e-8 m.
+                    let across_a2 = perpendicular(axis2, a).norm_squared();
+                    let across_b2 = perpendicular(axis1, &b).norm_squared();
+                    let gamma2 = if across_a2 < across_b2 {
+                        across_a2 * inverse - alpha * alpha
                     } else {
-                        (a.norm_squared()
-                            - alpha * alpha
-                            - beta * beta
-                            - 2.0 * alpha * beta * dot12)
-                            * inverse
+                        across_b2 * inverse - beta * beta
                     };
                     if gamma2 < -super::super::subproblems::CLAMP_TOLERANCE * rho2 {
                         failures.record_excess(math::sqrt(-gamma2));
@@ -774,6 +803,59 @@ impl Position {
             }
         }
     }
+}
+
+/// Below this |a ⟂ ω2|² / |a|² joint 3 counts as at its fold with a on ω2 (see
+/// [`off_the_fold`]): the distance gives joint 3 to √(rounding) there, which moves a by that
+/// times the arm.
+const FOLD_NEAR: f64 = 1e-12;
+
+/// How much (relative) [`off_the_fold`] may change |a|²: rounding.
+const FOLD_DISTANCE: f64 = 1e-15;
+
+/// Joint 3 of an arm whose axes 1 and 2 meet, `q3` at (or within √(rounding) of) the fold of
+/// the distance it sets (the point at its farthest or nearest from where the axes meet), where
+/// `a` (the point seen from there) lies on ω2 within √(rounding) times the arm: joints 1 and 2
+/// turn a onto b only if |a ⟂ ω2|² reaches `needed2` = α²(1 − k²) of subproblem 2 (b's offset
+/// from ω1's cone, which b gives exactly), while the distance gives q3 only to √(rounding), so
+/// |a ⟂ ω2| only to that times the arm (at the fold itself q3 comes out exactly there, a on ω2,
+/// and q2 keeps its seed: the pose is then missed by all of b's offset, which no local step on
+/// the joints closes, as q2 sets the plane the elbow would have to bend in). Moves q3 the least
+/// that gives |a ⟂ ω2|² = `needed2` (γ = 0; to first order: a ⟂ ω2 + δ (ω3 × R3 arm) ⟂ ω2),
+/// which at the fold leaves |a|² = `rho2` within rounding ([`FOLD_DISTANCE`]; `None`
+/// otherwise).
+#[cold]
+fn off_the_fold(
+    axis3: &[f64; 3],
+    arm: &[f64; 3],
+    seen: &[f64; 3],
+    axis2: &[f64; 3],
+    q3: Angle,
+    needed2: f64,
+    rho2: f64,
+) -> Option<(Angle, Vector3<f64>)> {
+    let (s, c) = q3.sin_cos;
+    let turned = rotate(axis3, c, s, &vector(arm));
+    let across = perpendicular(axis2, &(turned - vector(seen)));
+    let velocity = perpendicular(axis2, &super::super::subproblems::cross(axis3, &turned));
+    // |across + δ velocity|² = needed2: the root of least |δ| (moving away from the fold).
+    let (p, q) = (across.dot(&velocity), velocity.norm_squared());
+    let discriminant = p * p - q * (across.norm_squared() - needed2);
+    if !(q > 0.0 && discriminant >= 0.0) {
+        return None;
+    }
+    let root = math::sqrt(discriminant);
+    let delta = if p > 0.0 {
+        (root - p) / q
+    } else {
+        -(root + p) / q
+    };
+    let (sd, cd) = trig::sin_cos(delta);
+    let (c, s) = (c * cd - s * sd, s * cd + c * sd);
+    let a = rotate(axis3, c, s, &vector(arm)) - vector(seen);
+    // NaN-failing: a shift that is not finite is refused too.
+    let kept = (a.norm_squared() - rho2).abs() <= FOLD_DISTANCE * rho2;
+    kept.then(|| (Angle::from_cos_sin(c, s), a))
 }
 
 /// One wrist branch: joints 4, 5, 6.
