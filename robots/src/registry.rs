@@ -518,7 +518,9 @@ macro_rules! arm_angle {
     };
 }
 
-/// The command-line names of the built-in robots, in the order [`builtin`] lists them.
+/// The command-line names of the built-in robots, in the order [`builtin`] lists them. New robots
+/// go at the end: the IK fuzz target picks a robot by its index here, so that its committed inputs
+/// keep their robot.
 pub const NAMES: [&str; 11] = [
     "kr210",
     "puma560",
@@ -528,9 +530,9 @@ pub const NAMES: [&str; 11] = [
     "ur10e",
     "stanford",
     "iiwa14",
-    "iiwa14_arm_angle",
     "panda",
     "jaco2",
+    "iiwa14_arm_angle",
 ];
 
 /// The built-in robot called `name` (case-insensitive).
