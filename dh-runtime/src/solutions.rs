@@ -122,6 +122,21 @@ impl<'a, const N: usize, const C: usize> IntoIterator for &'a Solutions<N, C> {
     }
 }
 
+/// A new set filled by `fill`, built in place inside the result so that it is never copied on
+/// return (a set holds up to `C` joint vectors); generated solvers return their sets through it.
+#[inline(always)]
+pub fn filled_in_place<const N: usize, const C: usize>(
+    fill: impl FnOnce(&mut Solutions<N, C>) -> Result<(), crate::IkError>,
+) -> Result<Solutions<N, C>, crate::IkError> {
+    let mut result = Ok(Solutions::new());
+    if let Ok(solutions) = &mut result {
+        if let Err(error) = fill(solutions) {
+            result = Err(error);
+        }
+    }
+    result
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

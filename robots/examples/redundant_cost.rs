@@ -9,7 +9,7 @@
 
 use std::hint::black_box;
 
-use dh_runtime::ik::plan::{nearest_on_family, Redundant};
+use dh_runtime::ik::plan::{nearest_on_family, FreeParameter, Redundant};
 use dh_runtime::nalgebra::Isometry3;
 use dh_runtime::numeric_ik::{inverse_nearest_generated, NumericIkOptions};
 use dh_runtime::rng::SplitMix64;
@@ -79,7 +79,7 @@ where
 }
 
 /// Over `samples` random sources (the test's sampling, seeds ±0.05 rad): how often
-/// `inverse_nearest` is farther than today's search (`Redundant::search`) and than the numeric
+/// `inverse_nearest` is farther than the parameter search (`FreeParameter::nearest`) and than the numeric
 /// solver, and how often the joint-space start was not used.
 fn compare<K>(robot: &K, description: &Description, plan: &Redundant, samples: usize)
 where
@@ -112,8 +112,7 @@ where
             }
             Ok(())
         };
-        let searched = plan
-            .search(&seed, solve, |q: &[f64; 7]| robot.jacobian(q))
+        let searched = FreeParameter::nearest(plan, &seed, solve, |q: &[f64; 7]| robot.jacobian(q))
             .unwrap_or([f64::INFINITY; 7]);
         let limits: [Option<dh_runtime::Limits>; 7] =
             std::array::from_fn(|j| description.joints[j].limits);

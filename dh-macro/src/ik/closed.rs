@@ -98,15 +98,7 @@ pub fn emit(plan: &Plan, most: usize, ident: &syn::Ident, sin_cos_forward: bool)
                 seed: &[f64; 6],
                 mode: ::dh_runtime::__private::Mode,
             ) -> ::core::result::Result<::dh_runtime::Solutions<6, C>, ::dh_runtime::IkError> {
-                let mut result = ::core::result::Result::Ok(::dh_runtime::Solutions::new());
-                if let ::core::result::Result::Ok(solutions) = &mut result {
-                    if let ::core::result::Result::Err(error) =
-                        Self::inverse_into(pose, seed, mode, solutions)
-                    {
-                        result = ::core::result::Result::Err(error);
-                    }
-                }
-                result
+                ::dh_runtime::__private::filled_in_place(|solutions| Self::inverse_into(pose, seed, mode, solutions))
             }
 
             /// The solution nearest to `current` by the weighted squared joint distance

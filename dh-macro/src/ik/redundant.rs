@@ -101,15 +101,7 @@ pub fn emit(
                 free: f64,
                 mode: ::dh_runtime::__private::Mode,
             ) -> ::core::result::Result<::dh_runtime::Solutions<7, C>, ::dh_runtime::IkError> {
-                let mut result = ::core::result::Result::Ok(::dh_runtime::Solutions::new());
-                if let ::core::result::Result::Ok(solutions) = &mut result {
-                    if let ::core::result::Result::Err(error) =
-                        Self::inverse_at_into(pose, free, &[0.0; 7], mode, solutions)
-                    {
-                        result = ::core::result::Result::Err(error);
-                    }
-                }
-                result
+                ::dh_runtime::__private::filled_in_place(|solutions| Self::inverse_at_into(pose, free, &[0.0; 7], mode, solutions))
             }
         }
 
