@@ -70,5 +70,5 @@ pub mod __private {
     pub use crate::math::{atan2, sqrt};
     pub use crate::pose::validate;
     pub use crate::solutions::filled_in_place;
-    pub use crate::trig::{sin_cos, sin_cos_array};
+    pub use crate::trig::sin_cos;
 }

@@ -96,12 +96,6 @@ pub fn sin_cos(x: f64) -> (f64, f64) {
     if !(TINY..=REDUCED_RANGE).contains(&magnitude) {
         return outside_reduced_range(x);
     }
-    reduced(x)
-}
-
-/// The fast path of [`sin_cos`], for `TINY ≤ |x| ≤ REDUCED_RANGE`.
-#[inline(always)]
-fn reduced(x: f64) -> (f64, f64) {
     let shifted = x * THIRTY_TWO_OVER_PI + ROUNDING_SHIFTER;
     let n = shifted - ROUNDING_SHIFTER;
     // the low bits of `shifted` hold n in two's complement: j = n mod 64
@@ -116,77 +110,6 @@ fn reduced(x: f64) -> (f64, f64) {
         sin_j + (sin_j * cos_r_minus_1 + cos_j * sin_r),
         cos_j + (cos_j * cos_r_minus_1 - sin_j * sin_r),
     )
-}
-
-/// `(sin, cos)` of every angle of `x`: bit for bit [`sin_cos`] of each, two at a time in one
-/// SSE2 register on x86-64 (the same operations on both lanes, so the same roundings). Generated
-/// forward kinematics and Jacobians take all their angles' sines and cosines in one call: six
-/// scalar reductions are bound by the arithmetic units' throughput, and packing halves the
-/// instructions.
-///
-/// ```
-/// use dh_runtime::trig::{sin_cos, sin_cos_array};
-/// let x = [0.1, -2.0, 3.0, 1e-12, 7.5];
-/// assert_eq!(sin_cos_array(x), x.map(sin_cos));
-/// ```
-#[inline]
-pub fn sin_cos_array<const N: usize>(x: [f64; N]) -> [(f64, f64); N] {
-    // one predictable branch for the whole set: joint angles land in the fast path
-    if !x.iter().all(|v| (TINY..=REDUCED_RANGE).contains(&v.abs())) {
-        return x.map(sin_cos);
-    }
-    let mut out = [(0.0, 0.0); N];
-    let mut pairs = out.chunks_exact_mut(2).zip(x.chunks_exact(2));
-    for (out, x) in &mut pairs {
-        let [a, b] = reduced_pair([x[0], x[1]]);
-        out[0] = a;
-        out[1] = b;
-    }
-    if N % 2 == 1 {
-        out[N - 1] = reduced(x[N - 1]);
-    }
-    out
-}
-
-/// [`reduced`] of two angles at once, in packed SSE2 arithmetic (x86-64's baseline).
-#[cfg(all(target_arch = "x86_64", target_feature = "sse2"))]
-#[inline(always)]
-fn reduced_pair(x: [f64; 2]) -> [(f64, f64); 2] {
-    use core::arch::x86_64::{
-        __m128d, _mm_add_pd, _mm_mul_pd, _mm_set1_pd, _mm_set_pd, _mm_storeu_pd, _mm_sub_pd,
-    };
-    // SAFETY: the intrinsics need SSE2, which the cfg above guarantees at compile time (it is
-    // part of every x86-64 target); `_mm_storeu_pd` writes two f64 into a `[f64; 2]`.
-    unsafe {
-        let splat = |v: f64| _mm_set1_pd(v);
-        let mul = |a: __m128d, b: __m128d| _mm_mul_pd(a, b);
-        let add = |a: __m128d, b: __m128d| _mm_add_pd(a, b);
-        let sub = |a: __m128d, b: __m128d| _mm_sub_pd(a, b);
-        let shifted = x.map(|x| x * THIRTY_TWO_OVER_PI + ROUNDING_SHIFTER);
-        let [(sa, ca), (sb, cb)] = shifted.map(|s| TABLE[(s.to_bits() & 63) as usize]);
-        let (sin_j, cos_j) = (_mm_set_pd(sb, sa), _mm_set_pd(cb, ca));
-        let v = _mm_set_pd(x[1], x[0]);
-        let n = sub(_mm_set_pd(shifted[1], shifted[0]), splat(ROUNDING_SHIFTER));
-        let r = sub(sub(v, mul(n, splat(STEP_HIGH))), mul(n, splat(STEP_LOW)));
-        let z = mul(r, r);
-        let sin_poly = add(splat(S3), mul(z, add(splat(S5), mul(z, splat(S7)))));
-        let sin_r = add(r, mul(mul(r, z), sin_poly));
-        let cos_poly = add(splat(C4), mul(z, add(splat(C6), mul(z, splat(C8)))));
-        let cos_r_minus_1 = mul(z, add(splat(-0.5), mul(z, cos_poly)));
-        let sine = add(sin_j, add(mul(sin_j, cos_r_minus_1), mul(cos_j, sin_r)));
-        let cosine = add(cos_j, sub(mul(cos_j, cos_r_minus_1), mul(sin_j, sin_r)));
-        let (mut s, mut c) = ([0.0; 2], [0.0; 2]);
-        _mm_storeu_pd(s.as_mut_ptr(), sine);
-        _mm_storeu_pd(c.as_mut_ptr(), cosine);
-        [(s[0], c[0]), (s[1], c[1])]
-    }
-}
-
-/// [`reduced`] of two angles, where there is no SSE2.
-#[cfg(not(all(target_arch = "x86_64", target_feature = "sse2")))]
-#[inline(always)]
-fn reduced_pair(x: [f64; 2]) -> [(f64, f64); 2] {
-    x.map(reduced)
 }
 
 #[cold]
@@ -304,31 +227,6 @@ mod tests {
             let (s, c) = TABLE[j];
             assert_eq!(TABLE[(j + 16) % 64], (c, -s), "j = {j}");
         }
-    }
-
-    #[test]
-    fn the_array_form_equals_one_call_per_angle_bit_for_bit() {
-        let mut rng = crate::rng::SplitMix64::new(7);
-        for _ in 0..100_000 {
-            let x: [f64; 7] = core::array::from_fn(|_| (rng.next_f64() - 0.5) * 8.0 * PI);
-            let batch = sin_cos_array(x);
-            for (a, b) in batch.iter().zip(x.map(sin_cos)) {
-                assert_eq!(a.0.to_bits(), b.0.to_bits(), "{x:?}");
-                assert_eq!(a.1.to_bits(), b.1.to_bits(), "{x:?}");
-            }
-            // even lengths, and a set with one angle outside the fast path
-            assert_eq!(sin_cos_array([x[0], x[1]]), [sin_cos(x[0]), sin_cos(x[1])]);
-            let odd = [x[0], 0.0, -0.0, 1e-300, 2e6, x[1]];
-            let batch = sin_cos_array(odd);
-            for (a, b) in batch.iter().zip(odd.map(sin_cos)) {
-                assert_eq!(
-                    (a.0.to_bits(), a.1.to_bits()),
-                    (b.0.to_bits(), b.1.to_bits())
-                );
-            }
-        }
-        assert_eq!(sin_cos_array([]), [(0.0, 1.0); 0]);
-        assert!(sin_cos_array([1.0, f64::NAN])[1].0.is_nan());
     }
 
     #[test]

@@ -3,11 +3,9 @@
 //! `Chain::end_pose`, rs-opw-kinematics' `forward` (closed-form OPW model) and
 //! the `k` crate's serial chain, all proven equal to each other by `tests/tests/peers_agree.rs`.
 //!
-//! `floor_six_trig_sin_cos_array`, `floor_six_trig_sin_cos` and `floor_six_std_sin_cos` are no
-//! contenders: they time only the six sines and cosines a pose needs, with the runtime's
-//! `trig::sin_cos_array` that generated code calls (all six in one call), with its `trig::sin_cos`
-//! once per angle, and with std's (the floor under a closed form that uses the standard library's
-//! trigonometry).
+//! `floor_six_trig_sin_cos` and `floor_six_std_sin_cos` are no contenders: they time only the six
+//! `sin_cos` calls a pose needs, with the runtime's `trig::sin_cos` that generated code calls, and
+//! with std's (the floor under a closed form that uses the standard library's trigonometry).
 //!
 //! Run with `cargo bench -p robots --bench forward`, or `robots/benches/report forward` for the
 //! table of `robots/README-benchmarks.md`. One iteration evaluates all 64 vectors, so the time per
@@ -59,18 +57,9 @@ fn forward(c: &mut Criterion) {
             }
         })
     });
-    group.bench_function("floor_six_trig_sin_cos_array", |b| {
-        // Not a contender: the one `dh_runtime::trig::sin_cos_array` call of six angles the
-        // generated pose makes, and nothing else.
-        b.iter(|| {
-            for q in &joints {
-                let q = black_box(q);
-                black_box(trig::sin_cos_array(*q));
-            }
-        })
-    });
     group.bench_function("floor_six_trig_sin_cos", |b| {
-        // Not a contender: the same six angles, one `dh_runtime::trig::sin_cos` call each.
+        // Not a contender: the six `dh_runtime::trig::sin_cos` calls the generated pose makes, and
+        // nothing else.
         b.iter(|| {
             for q in &joints {
                 let q = black_box(q);

@@ -116,13 +116,8 @@ fn description_constant_equals_the_yaml_file() {
 #[test]
 fn generated_source_is_readable_rust() {
     let source = Kr210::GENERATED_SOURCE;
-    // every angle's pair in one call, q2 + q3 among them
     assert!(
-        source.contains(
-            "let [(s1, c1), (s2, c2), (s23, c23), (s4, c4), (s5, c5), (s6, c6)] = \
-             ::dh_runtime::__private::sin_cos_array([\n            q[0],\n            q[1],\n            \
-             q[1] + q[2],"
-        ),
+        source.contains("let (s23, c23) = ::dh_runtime::__private::sin_cos(q[1] + q[2]);"),
         "{source}"
     );
     assert!(source.contains("impl ::dh_runtime::ForwardKinematics<6> for Kr210"));

@@ -323,9 +323,8 @@ fn verification_uses_the_sin_cos_forward_kinematics() {
     let start = source.find("pub fn forward_parts_sin_cos(").unwrap();
     let end = source[start..].find("\n    }\n").unwrap() + start;
     let body = &source[start..end];
-    // The generated forward kinematics evaluates trigonometry only through the runtime's
-    // `__private::sin_cos_array([..])`, every angle in one call.
-    assert!(source.contains("::dh_runtime::__private::sin_cos_array([\n            q[0],"));
+    // The generated forward kinematics evaluates trigonometry only as `__private::sin_cos(..)`.
+    assert!(source.contains("::dh_runtime::__private::sin_cos(q[0])"));
     assert!(!body.contains("__private::sin_cos"), "{body}");
     assert!(body.contains("sin_cos[5]"), "{body}");
     let stanford = StanfordArm::GENERATED_SOURCE;

@@ -22,7 +22,6 @@ fn count(body: &str) -> OpCounts {
         // the emitted trigonometry (also `trig::sin_cos(x).0` where only the sine is used), and
         // std's calls in case any slip in
         sin_cos: code.matches("::dh_runtime::__private::sin_cos(").count()
-            + array_arguments(code)
             + code.matches(".sin_cos()").count()
             + code.matches(".sin()").count()
             + code.matches(".cos()").count(),
@@ -30,18 +29,6 @@ fn count(body: &str) -> OpCounts {
         // angle arguments like `(q[1] + q[2])` are additions too
         additions: code.matches(" + ").count() + code.matches(" - ").count(),
     }
-}
-
-/// How many angles the `sin_cos_array([..])` calls in `code` take (their arrays' elements: the
-/// angles hold no commas or brackets but `q[i]`'s, and the printer may end the list with a comma).
-fn array_arguments(code: &str) -> usize {
-    code.split("::dh_runtime::__private::sin_cos_array([")
-        .skip(1)
-        .map(|call| {
-            let list = &call[..call.find("])").expect("the call ends")];
-            list.split(',').filter(|a| !a.trim().is_empty()).count()
-        })
-        .sum()
 }
 
 #[test]

@@ -1,4 +1,4 @@
-//! Straight-line Rust from a [`Program`]: the `sin_cos` of every angle, one `let` per shared subexpression,
+//! Straight-line Rust from a [`Program`]: one `sin_cos` per angle, one `let` per shared subexpression,
 //! everything else inlined into the entry that uses it.
 
 use std::collections::HashSet;
@@ -39,8 +39,7 @@ struct Emitter<'a> {
 /// Where the sines and cosines of the angles come from.
 #[derive(Clone, Copy, PartialEq, Eq)]
 enum Trig {
-    /// The angles of `q: &[f64; N]` in one `dh_runtime::__private::sin_cos_array` (the runtime's
-    /// `trig::sin_cos` of each), or `sin_cos` for a single angle.
+    /// One `dh_runtime::__private::sin_cos` (the runtime's `trig::sin_cos`) per angle of `q: &[f64; N]`.
     FromJoints,
     /// Angle-addition products of the joints' given `sin_cos: &[(f64, f64); N]` (no trigonometry).
     Given,
@@ -147,9 +146,6 @@ impl Emitter<'_> {
         let mut taken = HashSet::new();
         let mut out = TokenStream::new();
         let mut given = GivenTrig::default();
-        // the joints' angles, for one `sin_cos_array` call
-        let mut patterns = Vec::new();
-        let mut arguments = Vec::new();
         for (n, sin, cos) in used {
             let angle = &self.graph.angles()[n];
             let stem = unique(stem(angle), &mut taken);
@@ -157,28 +153,17 @@ impl Emitter<'_> {
             if trig == Trig::Given {
                 out.extend(given.statements(angle, &s, &c));
             } else {
-                let name = |used: bool, name: &Ident| {
-                    if used {
-                        quote! { #name }
-                    } else {
-                        quote! { _ }
-                    }
-                };
-                let (sine, cosine) = (name(sin, &s), name(cos, &c));
-                patterns.push(quote! { (#sine, #cosine) });
-                arguments.push(angle_expression(angle));
+                // one shared range reduction for both (std's `sin_cos` is two libm calls); when only
+                // one is used, inlining drops the other kernel
+                let argument = angle_expression(angle);
+                let sin_cos = quote! { ::dh_runtime::__private::sin_cos(#argument) };
+                out.extend(match (sin, cos) {
+                    (true, true) => quote! { let (#s, #c) = #sin_cos; },
+                    (true, false) => quote! { let #s = #sin_cos.0; },
+                    _ => quote! { let #c = #sin_cos.1; },
+                });
             }
             self.trig[n] = Some((s, c));
-        }
-        // One range reduction for each sine and cosine pair (std's `sin_cos` is two libm calls),
-        // and all pairs in one call, which computes two at a time in one SIMD register.
-        if let [pattern] = &patterns[..] {
-            let argument = &arguments[0];
-            out.extend(quote! { let #pattern = ::dh_runtime::__private::sin_cos(#argument); });
-        } else if !patterns.is_empty() {
-            out.extend(quote! {
-                let [#(#patterns),*] = ::dh_runtime::__private::sin_cos_array([#(#arguments),*]);
-            });
         }
         given.prefix().into_iter().chain(out).collect()
     }
@@ -448,13 +433,9 @@ mod tests {
     #[test]
     fn call_finder_sees_every_kind_of_trigonometry() {
         let emitted = body(&Plan::new(&Model::new(&test_robots::kr210())).forward);
-        let text = emitted.statements.to_string();
         let found = calls(emitted.statements);
-        // the six angles' pairs in one call
-        assert_eq!(found, ["sin_cos_array"], "{text}");
-        let arguments = &text[text.find("sin_cos_array ([").unwrap()..];
-        let arguments = &arguments[..arguments.find("])").unwrap()];
-        assert_eq!(arguments.matches(',').count() + 1, 6, "{text}");
+        assert_eq!(found.len(), 6, "{found:?}");
+        assert!(found.iter().all(|name| name == "sin_cos"), "{found:?}");
         let std_calls = quote! { let s = (q[0] + 0.5).sin(); let (s, c) = x.sin_cos(); };
         assert_eq!(calls(std_calls), ["sin", "sin_cos"]);
     }

@@ -2,9 +2,8 @@
 //! emitted tokens themselves, not only the graph they were printed from.
 //!
 //! It understands exactly the emitted subset ([`super::syntax`] reads it from the tokens) — `let`
-//! of a value, of a `(sin, cos)` pair (from `::dh_runtime::__private::sin_cos(x)`, std's
-//! `.sin_cos()`, or the input `sin_cos[i]`) or of an array of pairs (from
-//! `::dh_runtime::__private::sin_cos_array([x, ..])`), `f64` literals, names, `q[i]`, `+ - *`,
+//! of a value or of a `(sin, cos)` pair (from `::dh_runtime::__private::sin_cos(x)`, std's
+//! `.sin_cos()`, or the input `sin_cos[i]`), `f64` literals, names, `q[i]`, `+ - *`,
 //! unary `-`, parentheses, the `.0` / `.1` of a `sin_cos`, std's `.sin()`, `.cos()` — and the
 //! assembly of a function's result: `(Matrix3::new(..), Vector3::new(..))` or an array of
 //! `Self::isometry(Matrix3::new(..), Vector3::new(..))`, all paths in full. A body is read once and
@@ -331,7 +330,6 @@ impl Compiler {
                 })?;
                 self.bind_pair(pair, sine)?;
             }
-            Pattern::Array(pairs) => self.sin_cos_array(pairs, value)?,
             _ => return Err(unsupported("an unexpected `let` pattern")),
         }
         Ok(())
@@ -347,44 +345,6 @@ impl Compiler {
                 Pattern::Wild => {}
                 _ => return Err(unsupported("a pair pattern that is not names or `_`")),
             }
-        }
-        Ok(())
-    }
-
-    /// `let [(s1, c1), (_, c2), ..] = ::dh_runtime::__private::sin_cos_array([x1, x2, ..]);`:
-    /// each pair is `trig::sin_cos` of its angle (what `sin_cos_array` returns, bit for bit).
-    fn sin_cos_array(&mut self, pairs: &[Pattern], init: &Expr) -> Result<(), String> {
-        let angles = match arguments(init) {
-            [Expr::Array(angles)]
-                if is_path(init, &["dh_runtime", "__private", "sin_cos_array"], true) =>
-            {
-                angles
-            }
-            _ => {
-                return Err(unsupported(
-                    "an array `let` that is not `sin_cos_array([..])`",
-                ))
-            }
-        };
-        if angles.len() != pairs.len() {
-            return Err(unsupported(
-                "a `sin_cos_array` pattern of another length than its array",
-            ));
-        }
-        for (pattern, angle) in pairs.iter().zip(angles) {
-            let Pattern::Tuple(pair) = pattern else {
-                return Err(unsupported(
-                    "a `sin_cos_array` element pattern that is not a pair",
-                ));
-            };
-            if pair.len() != 2 {
-                return Err(unsupported(
-                    "a `sin_cos_array` element pattern that is not a pair",
-                ));
-            }
-            let x = self.expression(angle)?;
-            let sine = self.push(Op::RuntimeSinCos(x));
-            self.bind_pair(pair, sine)?;
         }
         Ok(())
     }
