@@ -422,58 +422,24 @@ macro_rules! closed {
     };
 }
 
-/// Adapts a generated 7-joint closed-form robot type (`robots::Iiwa14`, …) to [`Robot`], with its
-/// free parameter.
+/// Adapts a generated 7-joint closed-form robot type to [`Robot`], with its free parameter:
+/// `redundant!("iiwa14", Iiwa14)` for a held joint (`robots::Iiwa14`, …), `redundant!(arm_angle
+/// "iiwa14_arm_angle", Iiwa14ArmAngle)` for an S-R-S arm with the arm angle free.
 macro_rules! redundant {
     ($name:literal, $ty:ident) => {
-        Box::new(Builtin::<7, crate::$ty> {
-            name: $name,
-            chain: Chain::new(&crate::$ty::DESCRIPTION),
-            kinematics: crate::$ty,
-            frames: |q| crate::$ty::frames(q).to_vec(),
-            plan: None,
-            most_solutions: crate::$ty::MOST_SOLUTIONS,
-            position_nearest: None,
-            redundant: Some(RedundantFns {
-                redundancy: Redundancy {
-                    joint: Some(crate::$ty::FREE_JOINT),
-                    reference: crate::$ty::IK_PLAN.reference,
-                    range: crate::$ty::IK_PLAN.range(),
-                },
-                free_of: |q| dh_runtime::RedundantInverseKinematics::free_of(&crate::$ty, q),
-                at: |pose, free| {
-                    let solutions = dh_runtime::RedundantInverseKinematics::inverse_at(
-                        &crate::$ty,
-                        pose,
-                        free,
-                    )?;
-                    Ok(solutions.iter().map(|q| q.to_vec()).collect())
-                },
-                check: |chain, samples, seed| {
-                    dh_runtime::check::inverse_redundant::<7, _>(
-                        &crate::$ty,
-                        chain,
-                        samples,
-                        seed,
-                        |q| builtin::six_joints_regular(&crate::$ty, crate::$ty::FREE_JOINT, q),
-                    )
-                },
-            }),
-            texts: Texts {
-                symbolic_text: crate::$ty::SYMBOLIC_TEXT,
-                symbolic_latex: crate::$ty::SYMBOLIC_LATEX,
-                symbolic_jacobian_text: crate::$ty::SYMBOLIC_JACOBIAN_TEXT,
-                symbolic_jacobian_latex: crate::$ty::SYMBOLIC_JACOBIAN_LATEX,
-                generated_source: crate::$ty::GENERATED_SOURCE,
-            },
-        })
+        redundant!(@ $name, $ty,
+            joint: Some(crate::$ty::FREE_JOINT),
+            reference: crate::$ty::IK_PLAN.reference,
+            regular: |q| builtin::six_joints_regular(&crate::$ty, crate::$ty::FREE_JOINT, q))
     };
-}
-
-/// Adapts a generated S-R-S robot type with the arm angle free (`robots::Iiwa14ArmAngle`) to
-/// [`Robot`].
-macro_rules! arm_angle {
-    ($name:literal, $ty:ident) => {
+    (arm_angle $name:literal, $ty:ident) => {
+        redundant!(@ $name, $ty,
+            joint: None,
+            reference: dh_runtime::RedundantInverseKinematics::reference(&crate::$ty),
+            regular: |q| builtin::arm_regular(&crate::$ty, q))
+    };
+    (@ $name:literal, $ty:ident, joint: $joint:expr, reference: $reference:expr,
+        regular: $regular:expr) => {
         Box::new(Builtin::<7, crate::$ty> {
             name: $name,
             chain: Chain::new(&crate::$ty::DESCRIPTION),
@@ -484,8 +450,8 @@ macro_rules! arm_angle {
             position_nearest: None,
             redundant: Some(RedundantFns {
                 redundancy: Redundancy {
-                    joint: None,
-                    reference: dh_runtime::RedundantInverseKinematics::reference(&crate::$ty),
+                    joint: $joint,
+                    reference: $reference,
                     range: crate::$ty::IK_PLAN.range(),
                 },
                 free_of: |q| dh_runtime::RedundantInverseKinematics::free_of(&crate::$ty, q),
@@ -503,7 +469,7 @@ macro_rules! arm_angle {
                         chain,
                         samples,
                         seed,
-                        |q| builtin::arm_regular(&crate::$ty, q),
+                        $regular,
                     )
                 },
             }),
@@ -547,7 +513,7 @@ pub fn find(name: &str) -> Result<Box<dyn Robot>, RobotError> {
         "ur10e" => closed!("ur10e", Ur10e),
         "stanford" => closed!("stanford", StanfordArm),
         "iiwa14" => redundant!("iiwa14", Iiwa14),
-        "iiwa14_arm_angle" => arm_angle!("iiwa14_arm_angle", Iiwa14ArmAngle),
+        "iiwa14_arm_angle" => redundant!(arm_angle "iiwa14_arm_angle", Iiwa14ArmAngle),
         "panda" => redundant!("panda", Panda),
         "jaco2" => generated!("jaco2", Jaco2, 6, plan: None, most: numeric),
         _ => {

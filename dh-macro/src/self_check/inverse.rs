@@ -13,7 +13,7 @@
 use std::cell::RefCell;
 
 use dh_runtime::ik::plan::{ArmAngle, Mode, Plan, Redundant, MAX_SOLUTIONS};
-use dh_runtime::nalgebra::Isometry3;
+use dh_runtime::nalgebra::{Isometry3, Matrix3, Vector3};
 use dh_runtime::pose::pose_error;
 use dh_runtime::rng::SplitMix64;
 use dh_runtime::{Description, FixedChain, ForwardKinematics, Solutions};
@@ -37,7 +37,7 @@ struct Reference {
 /// A joint value (its bits) and its DH row's transform.
 type Met = (u64, Isometry3<f64>);
 
-impl Reference {
+impl ForwardKinematics<6> for Reference {
     /// The chain's tool pose at `q`.
     fn forward(&self, q: &[f64; 6]) -> Isometry3<f64> {
         let chain = self.chain.chain();
@@ -47,7 +47,9 @@ impl Reference {
         }
         pose * *chain.tool()
     }
+}
 
+impl Reference {
     fn link(&self, joint: usize, value: f64) -> Isometry3<f64> {
         let bits = value.to_bits();
         if let Some((_, link)) = self.links.borrow()[joint].iter().find(|(b, _)| *b == bits) {
@@ -74,21 +76,12 @@ pub fn run(description: &Description, plan: &Plan) -> Result<(), String> {
         chain: FixedChain::<6>::from_description(description).map_err(|e| e.to_string())?,
         links: RefCell::new(Default::default()),
     };
-    let verify = |_: &[(f64, f64); 6], q: &[f64; 6]| {
-        let pose = chain.forward(q);
-        (
-            pose.rotation.to_rotation_matrix().into_inner(),
-            pose.translation.vector,
-        )
-    };
+    let verify = |_: &[(f64, f64); 6], q: &[f64; 6]| matrix_pose(&chain, q);
     let name = |j: usize| description.joints[j].name.clone();
     let mut rng = SplitMix64::new(0x1c_5e1f);
     let mut solutions = Box::new(Solutions::<6, MAX_SOLUTIONS>::new());
     for attempt in 0..SAMPLES {
-        let drawn: [f64; 6] = std::array::from_fn(|j| {
-            let (lower, upper) = description.joints[j].sample_range();
-            rng.uniform(lower, upper)
-        });
+        let drawn: [f64; 6] = draw(&mut rng, description);
         // Spread over the branches: the drawn pose's branch number `attempt` becomes the sample.
         solutions.clear();
         chain.clear();
@@ -108,26 +101,8 @@ pub fn run(description: &Description, plan: &Plan) -> Result<(), String> {
         {
             return Err(failure(plan, &pose, &sample, &format!("failed: {error}")));
         }
-        let found = solutions.iter().any(|q| {
-            q.iter()
-                .zip(&sample)
-                .all(|(a, b)| (a - b).abs() <= TOLERANCE)
-        });
-        if !found {
-            return Err(failure(plan, &pose, &sample, "did not return it"));
-        }
-        for q in solutions.iter() {
-            let (position, angle) = pose_error(&chain.forward(q), &pose);
-            if position > TOLERANCE || angle > TOLERANCE {
-                return Err(format!(
-                    "dh-macro's IK self-check failed: the closed-form plan ({}) returned {q:?} for \
-                     the pose of {sample:?}, which misses it by {position:e} m, {angle:e} rad; no \
-                     code was generated. This is a bug in dh-macro: please report it with the YAML \
-                     file.",
-                    plan.family_name()
-                ));
-            }
-        }
+        contains_and_reproduces(&chain, &solutions, &sample, &pose)
+            .map_err(|what| failure(plan, &pose, &sample, &what))?;
     }
     Ok(())
 }
@@ -138,23 +113,14 @@ pub fn run(description: &Description, plan: &Plan) -> Result<(), String> {
 /// every solution must reproduce the pose.
 pub fn run_redundant(description: &Description, plan: &Redundant) -> Result<(), String> {
     let chain = FixedChain::<7>::from_description(description).map_err(|e| e.to_string())?;
-    let verify = |_: &[(f64, f64); 7], q: &[f64; 7]| {
-        let pose = chain.forward(q);
-        (
-            pose.rotation.to_rotation_matrix().into_inner(),
-            pose.translation.vector,
-        )
-    };
+    let verify = |_: &[(f64, f64); 7], q: &[f64; 7]| matrix_pose(&chain, q);
     let name = |j: usize| description.joints[j].name.clone();
     let held = plan.held_index();
     let family = plan.plan.family_name();
     let mut rng = SplitMix64::new(0x7e_5e1f);
     let mut solutions = Box::new(Solutions::<7, MAX_SOLUTIONS>::new());
     for attempt in 0..SAMPLES {
-        let drawn: [f64; 7] = std::array::from_fn(|j| {
-            let (lower, upper) = description.joints[j].sample_range();
-            rng.uniform(lower, upper)
-        });
+        let drawn: [f64; 7] = draw(&mut rng, description);
         let free = drawn[held];
         solutions.clear();
         let pose = chain.forward(&drawn);
@@ -191,24 +157,8 @@ pub fn run_redundant(description: &Description, plan: &Redundant) -> Result<(), 
                 &format!("failed: {error}"),
             ));
         }
-        let found = solutions.iter().any(|q| {
-            q.iter()
-                .zip(&sample)
-                .all(|(a, b)| (a - b).abs() <= TOLERANCE)
-        });
-        if !found {
-            return Err(redundant_failure(family, &sample, "did not return it"));
-        }
-        for q in solutions.iter() {
-            let (position, angle) = pose_error(&chain.forward(q), &pose);
-            if position > TOLERANCE || angle > TOLERANCE {
-                return Err(redundant_failure(
-                    family,
-                    &sample,
-                    &format!("returned {q:?}, which misses it by {position:e} m, {angle:e} rad"),
-                ));
-            }
-        }
+        contains_and_reproduces(&chain, &solutions, &sample, &pose)
+            .map_err(|what| redundant_failure(family, &sample, &what))?;
     }
     Ok(())
 }
@@ -218,21 +168,12 @@ pub fn run_redundant(description: &Description, plan: &Redundant) -> Result<(), 
 /// reproduce the pose.
 pub fn run_arm_angle(description: &Description, plan: &ArmAngle) -> Result<(), String> {
     let chain = FixedChain::<7>::from_description(description).map_err(|e| e.to_string())?;
-    let verify = |_: &[(f64, f64); 7], q: &[f64; 7]| {
-        let pose = chain.forward(q);
-        (
-            pose.rotation.to_rotation_matrix().into_inner(),
-            pose.translation.vector,
-        )
-    };
+    let verify = |_: &[(f64, f64); 7], q: &[f64; 7]| matrix_pose(&chain, q);
     let name = |j: usize| description.joints[j].name.clone();
     let mut rng = SplitMix64::new(0xa7_a9_1e);
     let mut solutions = Box::new(Solutions::<7, MAX_SOLUTIONS>::new());
     for _ in 0..SAMPLES {
-        let sample: [f64; 7] = std::array::from_fn(|j| {
-            let (lower, upper) = description.joints[j].sample_range();
-            rng.uniform(lower, upper)
-        });
+        let sample: [f64; 7] = draw(&mut rng, description);
         let pose = chain.forward(&sample);
         solutions.clear();
         if let Err(error) = plan.solve_at_into(
@@ -246,22 +187,54 @@ pub fn run_arm_angle(description: &Description, plan: &ArmAngle) -> Result<(), S
         ) {
             return Err(arm_angle_failure(&sample, &format!("failed: {error}")));
         }
-        let found = solutions.iter().any(|q| {
-            q.iter()
-                .zip(&sample)
-                .all(|(a, b)| (a - b).abs() <= TOLERANCE)
-        });
-        if !found {
-            return Err(arm_angle_failure(&sample, "did not return it"));
-        }
-        for q in solutions.iter() {
-            let (position, angle) = pose_error(&chain.forward(q), &pose);
-            if position > TOLERANCE || angle > TOLERANCE {
-                return Err(arm_angle_failure(
-                    &sample,
-                    &format!("returned {q:?}, which misses it by {position:e} m, {angle:e} rad"),
-                ));
-            }
+        contains_and_reproduces(&chain, &solutions, &sample, &pose)
+            .map_err(|what| arm_angle_failure(&sample, &what))?;
+    }
+    Ok(())
+}
+
+/// The pose of `q` as a plan's verification takes it: rotation matrix and translation.
+fn matrix_pose<const N: usize>(
+    chain: &impl ForwardKinematics<N>,
+    q: &[f64; N],
+) -> (Matrix3<f64>, Vector3<f64>) {
+    let pose = chain.forward(q);
+    (
+        pose.rotation.to_rotation_matrix().into_inner(),
+        pose.translation.vector,
+    )
+}
+
+/// A joint vector uniform within the description's sample ranges.
+fn draw<const N: usize>(rng: &mut SplitMix64, description: &Description) -> [f64; N] {
+    std::array::from_fn(|j| {
+        let (lower, upper) = description.joints[j].sample_range();
+        rng.uniform(lower, upper)
+    })
+}
+
+/// Whether `solutions` contain `sample` and every one reproduces `pose` (within [`TOLERANCE`]);
+/// what is wrong otherwise, for the failure message.
+fn contains_and_reproduces<const N: usize, const C: usize>(
+    chain: &impl ForwardKinematics<N>,
+    solutions: &Solutions<N, C>,
+    sample: &[f64; N],
+    pose: &Isometry3<f64>,
+) -> Result<(), String> {
+    let found = solutions.iter().any(|q| {
+        q.iter()
+            .zip(sample)
+            .all(|(a, b)| (a - b).abs() <= TOLERANCE)
+    });
+    if !found {
+        return Err("did not return it".into());
+    }
+    for q in solutions.iter() {
+        let (position, angle) = pose_error(&chain.forward(q), pose);
+        if position > TOLERANCE || angle > TOLERANCE {
+            return Err(format!(
+                "returned {q:?}, which misses it by {position:e} m, {angle:e} rad"
+            ));
         }
     }
     Ok(())

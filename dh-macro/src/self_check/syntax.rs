@@ -186,9 +186,8 @@ fn expression(tokens: Vec<TokenTree>) -> Result<Expr, String> {
 fn list(tokens: TokenStream) -> Result<Vec<Expr>, String> {
     split(tokens, ',')
         .into_iter()
-        .enumerate()
-        .filter(|(_, part)| !part.is_empty())
-        .map(|(_, part)| expression(part))
+        .filter(|part| !part.is_empty())
+        .map(expression)
         .collect()
 }
 
