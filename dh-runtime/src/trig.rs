@@ -2,13 +2,15 @@
 //! two short polynomials, where the standard library on Linux makes two separate libm calls that
 //! each reduce the argument on their own.
 //!
-//! Method: `n = round(x · 32/π)` (by the add-and-subtract-1.5·2⁵² trick, no libm call), Cody–Waite
-//! reduction `r = x − n·π/32` with π/32 split into a 33-bit high part (so `n · high` is exact for
-//! |n| < 2²⁰) and a low part, so |r| ≤ π/64. Then with `j = n mod 64` and the tabulated
-//! `(sin, cos)(jπ/32)` (17 correctly rounded sines, the rest by symmetry):
-//! `sin x = sin jπ/32 + (sin jπ/32 · (cos r − 1) + cos jπ/32 · sin r)` and likewise for the cosine,
-//! with Taylor polynomials for `sin r` (to r⁷) and `cos r − 1` (to r⁸): truncation below 5e-18 on
-//! |r| ≤ π/64. The only rounding that matters is the table entry's and the final addition's.
+//! Method: `n = round(x · 128/π)` (by the add-and-subtract-1.5·2⁵² trick, no libm call),
+//! Cody–Waite reduction `r = x − n·π/128` with π/128 split into a 31-bit high part (so `n · high`
+//! is exact for |n| < 2²²) and a low part, so |r| ≤ π/256. Then with `j = n mod 256` and the
+//! tabulated `(sin, cos)(jπ/128)` (65 correctly rounded sines, the rest by symmetry):
+//! `sin x = sin jπ/128 + (sin jπ/128 · (cos r − 1) + cos jπ/128 · sin r)` and likewise for the
+//! cosine, with Taylor polynomials for `sin r` (to r⁵) and `cos r − 1` (to r⁶): truncation below
+//! 8.3e-18 on |r| ≤ π/256. The only rounding that matters is the table entry's and the final
+//! addition's. (A π/32 table needs a term more in each polynomial: four more floating-point
+//! operations per call, about an eighth of the kernel.)
 //!
 //! Accuracy, measured against `f64::sin_cos` (the test `agrees_with_std_on_a_dense_grid` and the
 //! 10⁷-point run recorded in its comment): max absolute difference 1.1e-16 (one ulp of values in
@@ -23,42 +25,91 @@ pub const REDUCED_RANGE: f64 = 1.0e5;
 /// Below this |x|, `sin x` rounds to `x` and `cos x` to 1 (|x|³/6 and x²/2 are under half an ulp).
 const TINY: f64 = 1.0 / 134_217_728.0; // 2⁻²⁷
 
-const THIRTY_TWO_OVER_PI: f64 = 32.0 * core::f64::consts::FRAC_1_PI;
-/// π/32 rounded to 33 significant bits: `n · STEP_HIGH` is exact for |n| < 2²⁰ (|x| ≤ 1.02e5).
-const STEP_HIGH: f64 = 0.09817477042088285;
-/// π/32 − `STEP_HIGH`.
-const STEP_LOW: f64 = 3.79818781656637e-12;
+const STEPS_PER_RADIAN: f64 = 128.0 * core::f64::consts::FRAC_1_PI;
+/// π/128 rounded to 31 significant bits: `n · STEP_HIGH` is exact for |n| < 2²² (|x| ≤ 1.6e5).
+const STEP_HIGH: f64 = 0.024543692605220713;
+/// π/128 − `STEP_HIGH`.
+const STEP_LOW: f64 = 9.495469541415925e-13;
 /// 1.5 · 2⁵²: adding and subtracting it rounds to the nearest integer (|value| < 2⁵¹).
 const ROUNDING_SHIFTER: f64 = 6_755_399_441_055_744.0;
 
-/// sin(iπ/32) for i = 0..=16, each the double nearest the exact value (50-digit evaluation).
-const QUARTER_SINES: [f64; 17] = [
+/// sin(iπ/128) for i = 0..=64, each the double nearest the exact value (60-digit evaluation).
+const QUARTER_SINES: [f64; 65] = [
     0.0,
+    0.024541228522912288,
+    0.049067674327418015,
+    0.07356456359966743,
     0.0980171403295606,
+    0.1224106751992162,
+    0.14673047445536175,
+    0.17096188876030122,
     0.19509032201612828,
+    0.2191012401568698,
+    0.2429801799032639,
+    0.26671275747489837,
     0.2902846772544624,
+    0.31368174039889146,
+    0.33688985339222005,
+    0.35989503653498817,
     0.3826834323650898,
+    0.40524131400498986,
+    0.4275550934302821,
+    0.4496113296546066,
     0.47139673682599764,
+    0.49289819222978404,
+    0.5141027441932218,
+    0.5349976198870973,
     0.5555702330196022,
+    0.5758081914178453,
+    0.5956993044924334,
+    0.6152315905806268,
     0.6343932841636455,
+    0.6531728429537768,
+    0.6715589548470184,
+    0.6895405447370669,
     core::f64::consts::FRAC_1_SQRT_2,
+    0.7242470829514669,
+    0.7409511253549591,
+    0.7572088465064846,
     0.773010453362737,
+    0.7883464276266062,
+    0.8032075314806449,
+    0.8175848131515837,
     0.8314696123025452,
+    0.8448535652497071,
+    0.8577286100002721,
+    0.8700869911087115,
     0.881921264348355,
+    0.8932243011955153,
+    0.9039892931234433,
+    0.9142097557035307,
     0.9238795325112867,
+    0.9329927988347388,
+    0.9415440651830208,
+    0.9495281805930367,
     0.9569403357322088,
+    0.9637760657954398,
+    0.970031253194544,
+    0.9757021300385286,
     0.9807852804032304,
+    0.9852776423889412,
+    0.989176509964781,
+    0.99247953459871,
     0.9951847266721969,
+    0.9972904566786902,
+    0.9987954562051724,
+    0.9996988186962042,
     1.0,
 ];
 
-/// (sin, cos)(jπ/32) for j = 0..64, from [`QUARTER_SINES`] by the exact quadrant symmetries.
-const TABLE: [(f64, f64); 64] = {
-    let mut table = [(0.0, 0.0); 64];
+/// (sin, cos)(jπ/128) for j = 0..256, from [`QUARTER_SINES`] by the exact quadrant symmetries.
+/// 4 KiB: a finer table than π/32 lets both polynomials drop a term (|r| ≤ π/256).
+const TABLE: [(f64, f64); 256] = {
+    let mut table = [(0.0, 0.0); 256];
     let mut j = 0;
-    while j < 64 {
-        let (i, quadrant) = (j % 16, j / 16);
-        let (rising, falling) = (QUARTER_SINES[i], QUARTER_SINES[16 - i]);
+    while j < 256 {
+        let (i, quadrant) = (j % 64, j / 64);
+        let (rising, falling) = (QUARTER_SINES[i], QUARTER_SINES[64 - i]);
         table[j] = match quadrant {
             0 => (rising, falling),
             1 => (falling, -rising),
@@ -70,14 +121,12 @@ const TABLE: [(f64, f64); 64] = {
     table
 };
 
-// Taylor coefficients of sin r = r + r³·(S3 + r²·(S5 + r²·S7)) and
-// cos r − 1 = r²·(−1/2 + r²·(C4 + r²·(C6 + r²·C8)))
+// Taylor coefficients of sin r = r + r³·(S3 + r²·S5) and cos r − 1 = r²·(−1/2 + r²·(C4 + r²·C6));
+// on |r| ≤ π/256 the first terms left out (r⁷/5040 and r⁸/40320) are below 8.3e-18.
 const S3: f64 = -1.0 / 6.0;
 const S5: f64 = 1.0 / 120.0;
-const S7: f64 = -1.0 / 5040.0;
 const C4: f64 = 1.0 / 24.0;
 const C6: f64 = -1.0 / 720.0;
-const C8: f64 = 1.0 / 40320.0;
 
 /// `(sin x, cos x)` with one range reduction for both; within 1.1e-16 (absolute, measured) of
 /// `f64::sin_cos` for |x| ≤ [`REDUCED_RANGE`], and `f64::sin_cos(x)` itself beyond.
@@ -96,16 +145,16 @@ pub fn sin_cos(x: f64) -> (f64, f64) {
     if !(TINY..=REDUCED_RANGE).contains(&magnitude) {
         return outside_reduced_range(x);
     }
-    let shifted = x * THIRTY_TWO_OVER_PI + ROUNDING_SHIFTER;
+    let shifted = x * STEPS_PER_RADIAN + ROUNDING_SHIFTER;
     let n = shifted - ROUNDING_SHIFTER;
-    // the low bits of `shifted` hold n in two's complement: j = n mod 64
-    let (sin_j, cos_j) = TABLE[(shifted.to_bits() & 63) as usize];
+    // the low bits of `shifted` hold n in two's complement: j = n mod 256
+    let (sin_j, cos_j) = TABLE[(shifted.to_bits() & 255) as usize];
     // `x − n · STEP_HIGH` is exact (a 53-bit product within a factor 2 of x); r's own rounding
     // error is below 4e-18
     let r = (x - n * STEP_HIGH) - n * STEP_LOW;
     let z = r * r;
-    let sin_r = r + r * z * (S3 + z * (S5 + z * S7));
-    let cos_r_minus_1 = z * (-0.5 + z * (C4 + z * (C6 + z * C8)));
+    let sin_r = r + r * z * (S3 + z * S5);
+    let cos_r_minus_1 = z * (-0.5 + z * (C4 + z * C6));
     (
         sin_j + (sin_j * cos_r_minus_1 + cos_j * sin_r),
         cos_j + (cos_j * cos_r_minus_1 - sin_j * sin_r),
@@ -141,7 +190,8 @@ mod tests {
         worst
     }
 
-    /// 10⁶ points here; the same run with `POINTS = 10_000_000` gave max 1.1e-16 (2026-12-14).
+    /// 10⁶ points here; the same run with `POINTS = 10_000_000` gave max 1.1e-16 (2026-12-14, and
+    /// 2026-12-22 with the π/128 table).
     #[test]
     fn agrees_with_std_on_a_dense_grid() {
         const POINTS: usize = 1_000_000;
@@ -214,18 +264,18 @@ mod tests {
     }
 
     #[test]
-    fn table_holds_the_sines_and_cosines_of_multiples_of_pi_over_32() {
-        // iπ/32 ≤ π/2 keeps the reference's own argument rounding small
+    fn table_holds_the_sines_and_cosines_of_multiples_of_pi_over_128() {
+        // iπ/128 ≤ π/2 keeps the reference's own argument rounding small
         for (i, &sine) in QUARTER_SINES.iter().enumerate() {
-            let (rs, rc) = (i as f64 * PI / 32.0).sin_cos();
+            let (rs, rc) = (i as f64 * PI / 128.0).sin_cos();
             assert!((sine - rs).abs() <= TOLERANCE, "i = {i}");
-            assert_eq!(TABLE[i], (sine, QUARTER_SINES[16 - i]));
-            assert!((QUARTER_SINES[16 - i] - rc).abs() <= TOLERANCE, "i = {i}");
+            assert_eq!(TABLE[i % 256], (sine, QUARTER_SINES[64 - i]));
+            assert!((QUARTER_SINES[64 - i] - rc).abs() <= TOLERANCE, "i = {i}");
         }
         // each quarter turn maps (sin, cos) to (cos, −sin), exactly
-        for j in 0..64 {
+        for j in 0..256 {
             let (s, c) = TABLE[j];
-            assert_eq!(TABLE[(j + 16) % 64], (c, -s), "j = {j}");
+            assert_eq!(TABLE[(j + 64) % 256], (c, -s), "j = {j}");
         }
     }
 
