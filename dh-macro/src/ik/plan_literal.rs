@@ -87,6 +87,7 @@ fn with_limits(plan: &Plan, limits: TokenStream) -> TokenStream {
             reversed: #reversed,
             limits: #limits,
             prismatic: [#(#prismatic),*],
+            ranges: ::dh_runtime::__private::Plan::joint_ranges(&#limits, &[#(#prismatic),*]),
         }
     }
 }

@@ -16,7 +16,7 @@ pub const MAX_EQUIVALENTS: usize = 8;
 /// the span): then the upper end is the lower end turned, and the range is taken as half-open,
 /// `[lower, upper)`, so that a joint limited to exactly ±180° has one value per angle, not two.
 #[inline(always)]
-pub fn whole_turns(lower: f64, upper: f64) -> bool {
+pub const fn whole_turns(lower: f64, upper: f64) -> bool {
     let span = upper - lower;
     if span < TAU - 1e-6 {
         return false;
@@ -24,6 +24,107 @@ pub fn whole_turns(lower: f64, upper: f64) -> bool {
     // A positive span well within `u32`: the cast rounds as `floor` would, without a libm call.
     let turns = (span / TAU + 0.5) as u32 as f64;
     (span - turns * TAU).abs() <= LIMIT_TOLERANCE * (1.0 + span)
+}
+
+/// A joint's limits as the solver's hot path reads them: digested once (for generated code at
+/// compile time, in its `const` plan), so that placing a value among its 2π-equivalents is a few
+/// comparisons (the limits a generated solver reads are not always constants to the optimiser).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct JointRange {
+    /// The limits as `(lower, upper)`; `None` for a joint that turns (or slides) freely.
+    pub limits: Option<(f64, f64)>,
+    /// A prismatic joint: the value itself, no 2π-equivalents.
+    pub prismatic: bool,
+    /// `lower − LIMIT_TOLERANCE`: values from here on are inside.
+    low: f64,
+    /// Values below this are inside: `upper + LIMIT_TOLERANCE` and its next double (the end is
+    /// inside) for a closed range, `upper − LIMIT_TOLERANCE` for whole turns (half-open, see
+    /// [`whole_turns`]).
+    end: f64,
+}
+
+impl JointRange {
+    /// The range of a joint with `limits` (`None`: free).
+    pub const fn new(limits: Option<(f64, f64)>, prismatic: bool) -> Self {
+        let Some((lower, upper)) = limits else {
+            return JointRange {
+                limits,
+                prismatic,
+                low: f64::NEG_INFINITY,
+                end: f64::INFINITY,
+            };
+        };
+        let end = if !prismatic && whole_turns(lower, upper) {
+            upper - LIMIT_TOLERANCE
+        } else {
+            next_up(upper + LIMIT_TOLERANCE)
+        };
+        JointRange {
+            limits,
+            prismatic,
+            low: lower - LIMIT_TOLERANCE,
+            end,
+        }
+    }
+
+    /// The values of a joint at `value` inside the range, as an arithmetic progression (step
+    /// 2π): the smallest and how many. A revolute joint: its 2π-equivalents (a free one: `value`
+    /// wrapped into `(−π, π]`); a prismatic joint: `value` clamped onto the limits, once if it
+    /// lies within them (up to [`LIMIT_TOLERANCE`]), else not at all.
+    #[inline(always)]
+    pub fn equivalents(&self, value: f64) -> (f64, usize) {
+        let Some((lower, upper)) = self.limits else {
+            return (if self.prismatic { value } else { wrap(value) }, 1);
+        };
+        if self.prismatic {
+            let inside = value >= self.low && value < self.end;
+            return (value.clamp(lower, upper), usize::from(inside));
+        }
+        // Solver angles lie in (−π, π]: step by whole turns (no division, no floor) from there.
+        let mut first = if value.abs() <= 4.0 * PI {
+            value
+        } else {
+            wrap(value)
+        };
+        while first - TAU >= self.low {
+            first -= TAU;
+        }
+        while first < self.low {
+            first += TAU;
+        }
+        let mut count = 0;
+        let mut next = first;
+        while next < self.end && count < MAX_EQUIVALENTS {
+            count += 1;
+            next += TAU;
+        }
+        (first, count)
+    }
+
+    /// Whether some value of the joint equivalent to `value` lies inside the range.
+    #[inline(always)]
+    pub fn contains(&self, value: f64) -> bool {
+        self.equivalents(value).1 > 0
+    }
+
+    /// Element `k` of a progression from [`equivalents`](Self::equivalents), clamped onto the
+    /// limits (it may lie up to [`LIMIT_TOLERANCE`] outside them).
+    #[inline(always)]
+    pub fn equivalent(&self, first: f64, k: usize) -> f64 {
+        match self.limits {
+            Some((lower, upper)) if !self.prismatic => (first + TAU * k as f64).clamp(lower, upper),
+            _ => first,
+        }
+    }
+}
+
+/// The next double above a finite `x` (`f64::next_up`, here usable in a `const fn`).
+const fn next_up(x: f64) -> f64 {
+    if x == 0.0 {
+        return f64::from_bits(1);
+    }
+    let bits = x.to_bits();
+    f64::from_bits(if x > 0.0 { bits + 1 } else { bits - 1 })
 }
 
 /// `angle` wrapped into `(−π, π]`.
@@ -68,50 +169,18 @@ pub fn max_equivalents(lower: f64, upper: f64) -> usize {
 
 /// The 2π-equivalents of `angle` inside `[lower, upper]` as an arithmetic progression: the smallest
 /// one and how many there are (step 2π; see [`equivalent`]). `None` limits mean the joint turns
-/// freely: the single value is `angle` wrapped into `(−π, π]`.
+/// freely: the single value is `angle` wrapped into `(−π, π]`. (The solver's hot path holds the
+/// limits digested, as a [`JointRange`].)
 #[inline(always)]
 pub fn equivalent_range(angle: f64, limits: Option<(f64, f64)>) -> (f64, usize) {
-    let Some((lower, upper)) = limits else {
-        return (wrap(angle), 1);
-    };
-    // Solver angles lie in (−π, π]: step by whole turns (no division, no floor) from there.
-    let base = if angle.abs() <= 4.0 * PI {
-        angle
-    } else {
-        wrap(angle)
-    };
-    let low = lower - LIMIT_TOLERANCE;
-    // A range of whole turns is half-open: the upper end is the lower end once more.
-    let high = if whole_turns(lower, upper) {
-        upper - LIMIT_TOLERANCE
-    } else {
-        upper + LIMIT_TOLERANCE
-    };
-    let mut first = base;
-    while first - TAU >= low {
-        first -= TAU;
-    }
-    while first < low {
-        first += TAU;
-    }
-    let mut count = 0;
-    let mut value = first;
-    while (value < high || (value == high && !whole_turns(lower, upper))) && count < MAX_EQUIVALENTS
-    {
-        count += 1;
-        value += TAU;
-    }
-    (first, count)
+    JointRange::new(limits, false).equivalents(angle)
 }
 
 /// Element `k` of a progression from [`equivalent_range`], clamped onto the limits (it may lie up
 /// to [`LIMIT_TOLERANCE`] outside them).
 #[inline(always)]
 pub fn equivalent(first: f64, k: usize, limits: Option<(f64, f64)>) -> f64 {
-    match limits {
-        Some((lower, upper)) => (first + TAU * k as f64).clamp(lower, upper),
-        None => first,
-    }
+    JointRange::new(limits, false).equivalent(first, k)
 }
 
 /// Writes every `angle + 2πk` inside `[lower, upper]` (ascending) into `out` and returns how many;

@@ -437,10 +437,12 @@ impl Plan {
             limits[j] = joint.limits;
             prismatic[j] = joint.kind == JointKind::Prismatic;
         }
+        let plan_limits = limits.map(|l| l.map(|(lower, upper)| crate::Limits { lower, upper }));
         let plan = Plan {
             family,
             reversed: solved.reversed != geometry.reversed,
-            limits: limits.map(|l| l.map(|(lower, upper)| crate::Limits { lower, upper })),
+            ranges: Plan::joint_ranges(&plan_limits, &prismatic),
+            limits: plan_limits,
             prismatic,
         };
         let most = most_solutions(&plan);

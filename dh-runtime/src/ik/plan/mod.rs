@@ -83,7 +83,7 @@ pub use runtime::ClosedForm;
 
 use sink::Sink;
 
-use super::angles::{equivalent_range, nearest_outside};
+use super::angles::{nearest_outside, JointRange};
 
 use crate::{IkError, Solutions};
 
@@ -104,6 +104,8 @@ pub struct Plan {
     pub limits: [Option<crate::Limits>; 6],
     /// Which joints (description order) are prismatic.
     pub prismatic: [bool; 6],
+    /// `limits` and `prismatic` digested for the hot path: [`Plan::joint_ranges`] of them.
+    pub ranges: [JointRange; 6],
 }
 
 /// A forward-kinematics function for verification: the tool pose (rotation matrix, translation)
@@ -112,6 +114,25 @@ pub trait Verify: Fn(&[(f64, f64); 6], &[f64; 6]) -> (Matrix3<f64>, Vector3<f64>
 impl<F: Fn(&[(f64, f64); 6], &[f64; 6]) -> (Matrix3<f64>, Vector3<f64>)> Verify for F {}
 
 impl Plan {
+    /// The joints' ranges from their limits and kinds (a `const fn`: generated code digests its
+    /// limits at compile time).
+    pub const fn joint_ranges(
+        limits: &[Option<crate::Limits>; 6],
+        prismatic: &[bool; 6],
+    ) -> [JointRange; 6] {
+        let mut ranges = [JointRange::new(None, false); 6];
+        let mut j = 0;
+        while j < 6 {
+            let pair = match limits[j] {
+                Some(l) => Some((l.lower, l.upper)),
+                None => None,
+            };
+            ranges[j] = JointRange::new(pair, prismatic[j]);
+            j += 1;
+        }
+        ranges
+    }
+
     /// Every solution of `pose` (or one per branch, by `mode`) into `out` (which must be empty),
     /// each verified by `verify`; `seed` supplies the joints kept at singularities and `name` the
     /// joint names of errors (0-based index).
@@ -175,6 +196,7 @@ impl Plan {
             reversed: self.reversed,
             limits: &self.limits,
             prismatic: &self.prismatic,
+            ranges: &self.ranges,
             rotation: checked.0,
             translation: checked.1,
             out,
@@ -231,7 +253,7 @@ impl Plan {
                 value
             } else if self.prismatic[j] {
                 value.clamp(lower, upper)
-            } else if equivalent_range(value, Some((lower, upper))).1 > 0 {
+            } else if self.ranges[j].contains(value) {
                 value
             } else if nearest_outside(value, lower, upper).1 < lower {
                 lower

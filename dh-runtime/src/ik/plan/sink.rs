@@ -4,7 +4,7 @@
 
 use nalgebra::{Matrix3, Vector3};
 
-use super::super::angles::{equivalent, equivalent_range, nearest_outside};
+use super::super::angles::{nearest_outside, JointRange};
 use super::super::failures::Failures;
 use super::refine::follow_held_joints;
 use super::steps::Angle;
@@ -47,6 +47,8 @@ pub struct Sink<'a, const C: usize, F> {
     /// fold), never from a copy on the stack that an opaque call could be assumed to change.
     pub(super) limits: &'a [Option<crate::Limits>; 6],
     pub(super) prismatic: &'a [bool; 6],
+    /// The same digested: what the hot path reads (see [`JointRange`]).
+    pub(super) ranges: &'a [JointRange; 6],
     pub(super) rotation: Matrix3<f64>,
     pub(super) translation: Vector3<f64>,
     pub(super) out: &'a mut Solutions<6, C>,
@@ -74,14 +76,7 @@ where
     /// are constants once inlined (a loop over the joints would index them at run time).
     #[inline(always)]
     fn inside(&self, joint: usize, value: f64) -> bool {
-        match self.pair(joint) {
-            None => true,
-            Some((lower, upper)) if self.prismatic[joint] => {
-                let tolerance = super::super::angles::LIMIT_TOLERANCE;
-                value >= lower - tolerance && value <= upper + tolerance
-            }
-            limits => equivalent_range(value, limits).1 > 0,
-        }
+        self.ranges[joint].contains(value)
     }
 
     /// Joint `joint`'s limits as `(lower, upper)`.
@@ -112,11 +107,17 @@ where
     /// within [`LIMIT_SNAP`] of one (which [`push`](Self::push) may move onto it).
     #[inline(always)]
     pub fn within(&self, values: &[Angle]) -> bool {
-        let near = |j: usize| {
-            let (joint, value) = (self.joint(j), values[j].value);
-            self.inside(joint, value) || self.near_limit(joint, value)
-        };
-        near(0) && near(1) && near(2)
+        self.near(0, values[0].value)
+            && self.near(1, values[1].value)
+            && self.near(2, values[2].value)
+    }
+
+    /// Whether the plan's joint `j` can take `value` within its limits, or within
+    /// [`LIMIT_SNAP`] of one.
+    #[inline(always)]
+    fn near(&self, j: usize, value: f64) -> bool {
+        let joint = self.joint(j);
+        self.inside(joint, value) || self.near_limit(joint, value)
     }
 
     /// Whether the description's joint `joint` at `value` (outside its limits) lies within
@@ -138,18 +139,7 @@ where
     /// `value`, and how many there are (step 2π; a prismatic joint: the value, clamped, or none).
     #[inline(always)]
     fn range(&self, joint: usize, value: f64) -> (f64, usize) {
-        if self.prismatic[joint] {
-            match self.pair(joint) {
-                Some((lower, upper)) => {
-                    let tolerance = super::super::angles::LIMIT_TOLERANCE;
-                    let inside = value >= lower - tolerance && value <= upper + tolerance;
-                    (value.clamp(lower, upper), usize::from(inside))
-                }
-                None => (value, 1),
-            }
-        } else {
-            equivalent_range(value, self.pair(joint))
-        }
+        self.ranges[joint].equivalents(value)
     }
 
     /// The squared position and angle errors of the forward kinematics of `q` against the pose.
@@ -371,16 +361,8 @@ where
                 self.polish((position2, angle2), &mut q, &mut sin_cos, &mut ranges);
             }
         }
-        let (limits, prismatic) = (self.limits, self.prismatic);
-        let v = |joint: usize, k: usize| {
-            let first = ranges[joint].0;
-            if prismatic[joint] {
-                first
-            } else {
-                let pair = limits[joint].map(|l| (l.lower, l.upper));
-                equivalent(first, k, pair)
-            }
-        };
+        let joint_ranges = self.ranges;
+        let v = |joint: usize, k: usize| joint_ranges[joint].equivalent(ranges[joint].0, k);
         if self.mode == Mode::Branches {
             // The equivalent nearest 0 of each joint.
             let nearest = |joint: usize| {
