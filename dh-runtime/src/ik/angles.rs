@@ -112,7 +112,18 @@ impl JointRange {
     #[inline(always)]
     pub fn equivalent(&self, first: f64, k: usize) -> f64 {
         match self.limits {
-            Some((lower, upper)) if !self.prismatic => (first + TAU * k as f64).clamp(lower, upper),
+            Some((lower, upper)) if !self.prismatic => {
+                // By hand, not `f64::clamp`: its check of `lower <= upper` is not free when the
+                // limits are not constants to the optimiser, and this runs for every solution.
+                let value = first + TAU * k as f64;
+                if value < lower {
+                    lower
+                } else if value > upper {
+                    upper
+                } else {
+                    value
+                }
+            }
             _ => first,
         }
     }
