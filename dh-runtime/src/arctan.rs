@@ -67,8 +67,11 @@ pub fn atan2(y: f64, x: f64) -> f64 {
     }
     let t = small / large;
     // Round to the nearest sixteenth; t ∈ [0, 1], so j ∈ 0..=16 (`min` lets the index go unchecked).
-    let j = ((t * 16.0 + 0.5) as usize).min(16);
-    let c = j as f64 * (1.0 / 16.0);
+    // Through `i32`, not `usize`: one conversion instruction each way on x86-64, where a float to
+    // or from a 64-bit unsigned integer takes a branchy sequence.
+    let sixteenths = ((t * 16.0 + 0.5) as i32).min(16);
+    let j = sixteenths as usize;
+    let c = f64::from(sixteenths) * (1.0 / 16.0);
     let r = (small - c * large) / (large + c * small);
     let r2 = r * r;
     let tail = r2

@@ -115,7 +115,8 @@ impl JointRange {
             Some((lower, upper)) if !self.prismatic => {
                 // By hand, not `f64::clamp`: its check of `lower <= upper` is not free when the
                 // limits are not constants to the optimiser, and this runs for every solution.
-                let value = first + TAU * k as f64;
+                // k < MAX_EQUIVALENTS: through `u32`, one conversion instruction on x86-64
+                let value = first + TAU * f64::from(k as u32);
                 if value < lower {
                     lower
                 } else if value > upper {
