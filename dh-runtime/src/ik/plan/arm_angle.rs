@@ -28,12 +28,15 @@ use alloc::borrow::Cow;
 
 use nalgebra::{Isometry3, Matrix3, SMatrix, Vector3};
 
-use super::super::angles::{equivalent, equivalent_range};
+use super::super::angles::{equivalent, equivalent_range, nearest_outside};
 use super::super::failures::Failures;
 use super::super::subproblems::{
     dot, harmonic, planar_rotation, planar_rotation_from, rotate, scale, vector, Harmonic,
 };
-use super::{Mode, Verify7, VERIFY_ANGLE_TOLERANCE, VERIFY_POSITION_TOLERANCE};
+use super::refine::follow_held_joints;
+use super::{
+    Mode, Verify7, LIMIT_SNAP, SNAPPED_TOLERANCE, VERIFY_ANGLE_TOLERANCE, VERIFY_POSITION_TOLERANCE,
+};
 use crate::{arctan, math, trig, IkError, Limits, Solutions};
 
 /// The plan of an S-R-S arm's closed form with the arm angle free (see the module docs). Every
@@ -467,18 +470,35 @@ fn push<const C: usize>(
     (rotation, translation): (&Matrix3<f64>, &Vector3<f64>),
     failures: &mut Failures,
 ) {
-    let q: [f64; 7] = core::array::from_fn(|j| arctan::atan2(sin_cos[j].0, sin_cos[j].1));
-    if !failures.record_blocked(&q, limits, &[false; 7]) {
-        return;
+    let mut q: [f64; 7] = core::array::from_fn(|j| arctan::atan2(sin_cos[j].0, sin_cos[j].1));
+    let mut sin_cos = *sin_cos;
+    let mut tolerance = (VERIFY_POSITION_TOLERANCE, VERIFY_ANGLE_TOLERANCE);
+    let inside = |q: &[f64; 7]| (0..7).all(|j| equivalent_range(q[j], limits[j]).1 > 0);
+    if !inside(&q) {
+        // A joint exactly at its limit comes out a hair beyond it near a singularity.
+        let original = q;
+        if !snap_onto_limits(
+            &mut q,
+            &mut sin_cos,
+            limits,
+            verify,
+            (rotation, translation),
+        ) {
+            q = original;
+        }
+        if !failures.record_blocked(&q, limits, &[false; 7]) {
+            return;
+        }
+        tolerance = (SNAPPED_TOLERANCE, SNAPPED_TOLERANCE);
     }
+    let sin_cos = &sin_cos;
     let ranges: [(f64, usize); 7] = core::array::from_fn(|j| equivalent_range(q[j], limits[j]));
     let first: [f64; 7] = core::array::from_fn(|j| equivalent(ranges[j].0, 0, limits[j]));
     // ‖R₁ − R₂‖²_F = 8 sin²(θ/2) ≈ 2θ² for the angle θ between the rotations.
     let (found_rotation, found_translation) = verify(sin_cos, &first);
     let angle2 = 0.5 * (found_rotation - rotation).norm_squared();
     let position2 = (found_translation - translation).norm_squared();
-    let reproduces = position2 <= VERIFY_POSITION_TOLERANCE * VERIFY_POSITION_TOLERANCE
-        && angle2 <= VERIFY_ANGLE_TOLERANCE * VERIFY_ANGLE_TOLERANCE;
+    let reproduces = position2 <= tolerance.0 * tolerance.0 && angle2 <= tolerance.1 * tolerance.1;
     if !reproduces {
         failures.record_inaccurate(position2, angle2);
         return;
@@ -519,6 +539,58 @@ fn push<const C: usize>(
             }
         }
     }
+}
+
+/// Moves each joint of `q` outside its limits by at most [`LIMIT_SNAP`] onto the limit, with its
+/// `(sin, cos)`, the other joints following the move (Gauss–Newton steps) where it alone misses
+/// the pose; false (`q` partly moved) if one lies farther out. The moved branch must then
+/// reproduce the pose within [`SNAPPED_TOLERANCE`] within the limits (the caller checks both):
+/// near the stretched arm or a singular shoulder or wrist the closed form gives a joint that is
+/// exactly at its limit only to the rounding of the configuration over its distance from the
+/// singularity, and the joints solved after it carry that error too.
+#[cold]
+fn snap_onto_limits(
+    q: &mut [f64; 7],
+    sin_cos: &mut [SinCos; 7],
+    limits: &[Option<(f64, f64)>; 7],
+    verify: &impl Verify7,
+    (rotation, translation): (&Matrix3<f64>, &Vector3<f64>),
+) -> bool {
+    let mut moved = [false; 7];
+    for j in 0..7 {
+        let Some((lower, upper)) = limits[j] else {
+            continue;
+        };
+        if equivalent_range(q[j], limits[j]).1 > 0 {
+            continue;
+        }
+        let (gap, nearest) = nearest_outside(q[j], lower, upper);
+        if gap > LIMIT_SNAP {
+            return false;
+        }
+        q[j] = if nearest < lower { lower } else { upper };
+        sin_cos[j] = trig::sin_cos(q[j]);
+        moved[j] = true;
+    }
+    // A tenth of the tolerance, as the plans' sink aims (another measure of the error can
+    // differ in the last bits).
+    let aim = 0.1 * SNAPPED_TOLERANCE;
+    let (mut followed, mut followed_sin_cos) = (*q, *sin_cos);
+    let reached = follow_held_joints(
+        verify,
+        rotation,
+        translation,
+        &[false; 7],
+        &moved,
+        aim * aim,
+        &mut followed,
+        &mut followed_sin_cos,
+    );
+    let inside = (0..7).all(|j| equivalent_range(followed[j], limits[j]).1 > 0);
+    if reached && inside {
+        (*q, *sin_cos) = (followed, followed_sin_cos);
+    }
+    true
 }
 
 #[cfg(feature = "loader")]

@@ -82,6 +82,10 @@ impl Spherical {
             }
         }
         if sink.out.is_empty() && count > 0 {
+            // Joint 3 at its fold (the 7-joint arms' stretched elbow): along the family there.
+            self.fold_within_limits(&wrist, &axis6, &reference, seed, sink);
+        }
+        if sink.out.is_empty() && count > 0 {
             // The wrist centre on axis 1, say: joint 1 free, and its seed blocks a wrist joint.
             self.free_first_within_limits(&wrist, &axis6, &reference, seed, sink);
         }
@@ -139,6 +143,147 @@ impl Spherical {
         if let Some(shift) = shift.filter(|s| s.abs() * sine <= PI * WRIST_FREE_SINE) {
             wrist[0] = Angle::kept(q4.value + shift);
             wrist[2] = Angle::kept(q6.value - sign * shift);
+        }
+    }
+
+    /// Where joint 3 is at its fold ([`Position::solve_along_fold`]: the 7-joint arms' stretched
+    /// elbow, where joints 3 and 5 trade along a family of solutions that the pose fixes only to
+    /// rounding, joints 2 and 6 moving with it by up to [`FOLD_MEMBERS`](super::steps::FOLD_MEMBERS))
+    /// and every branch is blocked by a limit: the branches of the member nearest the plan's own
+    /// (least offset) among [`FOLD_SCAN`] whose branches are within the limits, or else of the
+    /// member that golden-section searches around the scan's least local minima of the limit gap
+    /// find (whose last 1e-7 the sink's snap onto the limits closes). The members are scanned
+    /// both on a geometric scale (the trade of joints 3 and 5 turns through most of its range
+    /// while the offset is within a few times the least one, which can be anything down to 0)
+    /// and a linear one (joints 2 and 6 move in proportion to the offset).
+    #[cold]
+    fn fold_within_limits<const C: usize, F: Verify>(
+        &self,
+        wrist: &Vector3<f64>,
+        axis6: &Vector3<f64>,
+        reference: &Vector3<f64>,
+        seed: &[f64; 6],
+        sink: &mut Sink<'_, C, F>,
+    ) {
+        let member_at = |member: f64, sink: &mut Sink<'_, C, F>| {
+            let mut arms = [ArmBranch {
+                q: [Angle::kept(0.0); 3],
+                sum: (1.0, 0.0),
+                index: [0, 0],
+            }; 4];
+            let count = self.position.solve_along_fold(
+                wrist,
+                &[seed[0], seed[1], seed[2]],
+                member,
+                &mut sink.failures,
+                &mut arms,
+            );
+            (arms, count)
+        };
+        // Not at the fold: no member has a branch.
+        if member_at(1.0, sink).1 == 0 {
+            return;
+        }
+        let gap_at = |member: f64, sink: &mut Sink<'_, C, F>| {
+            let (arms, count) = member_at(member, sink);
+            self.least_gap(&arms[..count], axis6, reference, seed[3], sink)
+        };
+        let push_at = |member: f64, sink: &mut Sink<'_, C, F>| {
+            let (arms, count) = member_at(member, sink);
+            self.push_within(&arms[..count], axis6, reference, seed[3], sink);
+        };
+        // Geometric from 1e-12 up (by FOLD_RATIO), and linear to 1: sorted, ascending.
+        let mut members = [0.0; FOLD_SCAN];
+        let mut geometric = 1.0;
+        for k in (0..FOLD_GEOMETRIC).rev() {
+            geometric *= FOLD_RATIO;
+            members[k] = geometric;
+        }
+        for (k, member) in members[FOLD_GEOMETRIC..].iter_mut().enumerate() {
+            *member = (k + 1) as f64 / (FOLD_SCAN - FOLD_GEOMETRIC) as f64;
+        }
+        members.sort_unstable_by(f64::total_cmp);
+        let mut gaps = [0.0; FOLD_SCAN];
+        for (gap, &member) in gaps.iter_mut().zip(&members) {
+            *gap = gap_at(member, sink);
+        }
+        // The least member within the limits, least first (nearest the plan's own).
+        for k in (0..FOLD_SCAN).filter(|&k| gaps[k] == 0.0).take(FREE_MINIMA) {
+            push_at(members[k], sink);
+            if !sink.out.is_empty() {
+                return;
+            }
+        }
+        // None fits: refine the scan's local minima of the gap, least first, until one does.
+        let mut minima: [usize; FOLD_SCAN] = core::array::from_fn(|k| k);
+        let last = FOLD_SCAN - 1;
+        let local = |k: usize| {
+            gaps[k].is_finite()
+                && gaps[k] > 0.0
+                && (k == 0 || gaps[k] <= gaps[k - 1])
+                && (k == last || gaps[k] <= gaps[k + 1])
+        };
+        minima.sort_unstable_by(|&a, &b| local(b).cmp(&local(a)).then(gaps[a].total_cmp(&gaps[b])));
+        for &best in minima.iter().take(FREE_MINIMA) {
+            if !local(best) {
+                break;
+            }
+            let (a, b) = (
+                members[best.saturating_sub(1)],
+                members[(best + 1).min(last)],
+            );
+            let found = golden_section(a, b, |member| gap_at(member, sink));
+            push_at(found, sink);
+            if !sink.out.is_empty() {
+                return;
+            }
+        }
+    }
+
+    /// The least limit gap (0: within the limits) over the wrist branches of `arms`, each wrist
+    /// fitted to the limits where joints 4 and 6 trade.
+    #[inline]
+    fn least_gap<const C: usize, F: Verify>(
+        &self,
+        arms: &[ArmBranch],
+        axis6: &Vector3<f64>,
+        reference: &Vector3<f64>,
+        seed4: f64,
+        sink: &mut Sink<'_, C, F>,
+    ) -> f64 {
+        let mut least = f64::INFINITY;
+        for arm in arms {
+            let mut wrists = [arm.q; 2];
+            let n = self.wrists(arm, axis6, reference, seed4, sink, &mut wrists);
+            self.fit_wrists(arm, axis6, sink, &mut wrists, n);
+            for w in &wrists[..n] {
+                least = least.min(sink.limit_gap(&joined(arm, w)));
+            }
+        }
+        least
+    }
+
+    /// Every wrist branch of those of `arms` within the limits (or within the snap of them) into
+    /// the sink, each wrist fitted to the limits where joints 4 and 6 trade.
+    #[inline]
+    fn push_within<const C: usize, F: Verify>(
+        &self,
+        arms: &[ArmBranch],
+        axis6: &Vector3<f64>,
+        reference: &Vector3<f64>,
+        seed4: f64,
+        sink: &mut Sink<'_, C, F>,
+    ) {
+        for arm in arms {
+            if !sink.within(&arm.q) {
+                continue;
+            }
+            let mut wrists = [arm.q; 2];
+            let n = self.wrists(arm, axis6, reference, seed4, sink, &mut wrists);
+            self.fit_wrists(arm, axis6, sink, &mut wrists, n);
+            for w in &wrists[..n] {
+                sink.push(&joined(arm, w));
+            }
         }
     }
 
@@ -222,30 +367,11 @@ impl Spherical {
         // The least total gap over the branches at joint 1 = `value`.
         let gap_at = |value: f64, sink: &mut Sink<'_, C, F>| {
             let (arms, count) = first_at(value, sink);
-            let mut least = f64::INFINITY;
-            for arm in &arms[..count] {
-                let mut wrists = [arm.q; 2];
-                let n = self.wrists(arm, axis6, reference, seed[3], sink, &mut wrists);
-                self.fit_wrists(arm, axis6, sink, &mut wrists, n);
-                for w in &wrists[..n] {
-                    least = least.min(sink.limit_gap(&joined(arm, w)));
-                }
-            }
-            least
+            self.least_gap(&arms[..count], axis6, reference, seed[3], sink)
         };
         let push_at = |value: f64, sink: &mut Sink<'_, C, F>| {
             let (arms, count) = first_at(value, sink);
-            for arm in &arms[..count] {
-                if !sink.within(&arm.q) {
-                    continue;
-                }
-                let mut wrists = [arm.q; 2];
-                let n = self.wrists(arm, axis6, reference, seed[3], sink, &mut wrists);
-                self.fit_wrists(arm, axis6, sink, &mut wrists, n);
-                for w in &wrists[..n] {
-                    sink.push(&joined(arm, w));
-                }
-            }
+            self.push_within(&arms[..count], axis6, reference, seed[3], sink);
         };
         for &(lower, upper) in &windows[..count] {
             let values: [f64; FREE_SCAN + 1] =
@@ -279,28 +405,12 @@ impl Spherical {
                 if !local(best) {
                     break;
                 }
-                let (mut a, mut b) = (
+                let (a, b) = (
                     values[best.saturating_sub(1)],
                     values[(best + 1).min(FREE_SCAN)],
                 );
-                let ratio = 0.5 * (crate::math::sqrt(5.0) - 1.0);
-                let (mut c, mut d) = (b - ratio * (b - a), a + ratio * (b - a));
-                let (mut gc, mut gd) = (gap_at(c, sink), gap_at(d, sink));
-                for _ in 0..FREE_REFINE {
-                    if gc == 0.0 || gd == 0.0 {
-                        break;
-                    }
-                    if gc < gd {
-                        (b, d, gd) = (d, c, gc);
-                        c = b - ratio * (b - a);
-                        gc = gap_at(c, sink);
-                    } else {
-                        (a, c, gc) = (c, d, gd);
-                        d = a + ratio * (b - a);
-                        gd = gap_at(d, sink);
-                    }
-                }
-                push_at(if gc <= gd { c } else { d }, sink);
+                let found = golden_section(a, b, |value| gap_at(value, sink));
+                push_at(found, sink);
                 if !sink.out.is_empty() {
                     return;
                 }
@@ -336,6 +446,45 @@ const FREE_REFINE: usize = 80;
 
 /// How many of the scan's local minima of the limit gap are refined at most.
 const FREE_MINIMA: usize = 4;
+
+/// How many members of the family at joint 3's fold are scanned for one whose branches are
+/// within the limits: [`FOLD_GEOMETRIC`] on a geometric scale, the rest on a linear one.
+const FOLD_SCAN: usize = 48;
+
+/// How many of [`FOLD_SCAN`] are on the geometric scale, each [`FOLD_RATIO`] times the next.
+const FOLD_GEOMETRIC: usize = 32;
+
+/// 10^(−12/32): the geometric scale covers 12 decades of offsets below the largest, down to
+/// 1e-12 of [`FOLD_MEMBERS`](super::steps::FOLD_MEMBERS) ρ, about the rounding of the distance.
+const FOLD_RATIO: f64 = 0.421_696_503_428_582_2;
+
+/// The point of [a, b] where `gap` is least by golden-section search ([`FREE_REFINE`] steps,
+/// stopping at a gap of 0).
+#[inline]
+fn golden_section(mut a: f64, mut b: f64, mut gap: impl FnMut(f64) -> f64) -> f64 {
+    let ratio = 0.5 * (crate::math::sqrt(5.0) - 1.0);
+    let (mut c, mut d) = (b - ratio * (b - a), a + ratio * (b - a));
+    let (mut gc, mut gd) = (gap(c), gap(d));
+    for _ in 0..FREE_REFINE {
+        if gc == 0.0 || gd == 0.0 {
+            break;
+        }
+        if gc < gd {
+            (b, d, gd) = (d, c, gc);
+            c = b - ratio * (b - a);
+            gc = gap(c);
+        } else {
+            (a, c, gc) = (c, d, gd);
+            d = a + ratio * (b - a);
+            gd = gap(d);
+        }
+    }
+    if gc <= gd {
+        c
+    } else {
+        d
+    }
+}
 
 /// Joints 1–3 of `arm` and 4–6 of `wrist`.
 #[inline(always)]

@@ -4,7 +4,7 @@
 //! plan were solved for that value, so moving it alone onto the limit misses the pose by its lever
 //! arm times the move. The other joints follow it here; nothing allocates (cold path).
 
-use nalgebra::{Matrix3, Matrix6, Vector3, Vector6};
+use nalgebra::{Matrix3, SMatrix, Vector3, Vector6};
 
 use crate::trig;
 
@@ -22,7 +22,7 @@ const STEP: f64 = 1e-6;
 const DAMPING: f64 = 1e-14;
 
 /// Joint values, their `(sin, cos)`, and the pose error there.
-type Candidate = ([f64; 6], [(f64, f64); 6], Vector6<f64>);
+type Candidate<const N: usize> = ([f64; N], [(f64, f64); N], Vector6<f64>);
 
 /// The pose error `[t* − t; ω]` of `(rotation, translation)` against the target, ω the small
 /// rotation vector of R*·Rᵀ (both in the base frame).
@@ -47,12 +47,12 @@ fn error(
 
 /// Joint `j` of `q` moved to `value`, with its `(sin, cos)` (a prismatic joint has none to move).
 #[inline]
-fn set(
-    prismatic: &[bool; 6],
+fn set<const N: usize>(
+    prismatic: &[bool; N],
     j: usize,
     value: f64,
-    q: &mut [f64; 6],
-    sin_cos: &mut [(f64, f64); 6],
+    q: &mut [f64; N],
+    sin_cos: &mut [(f64, f64); N],
 ) {
     q[j] = value;
     if !prismatic[j] {
@@ -64,21 +64,22 @@ fn set(
 /// on `verify`'s forward kinematics towards the pose `(target_rotation, target_translation)`,
 /// stopping once the squared position and angle errors are both at most `tolerance2`; whether
 /// they are. The held joints keep their values; the caller checks the limits of the others and
-/// the error by its own measure.
+/// the error by its own measure. For the six joints of a plan or the seven of an arm whose arm
+/// angle is free (then seven unknowns for six errors: the least-squares step is the least move).
 #[cold]
 #[allow(clippy::too_many_arguments)]
-pub fn follow_held_joints<F>(
+pub fn follow_held_joints<F, const N: usize>(
     verify: &F,
     target_rotation: &Matrix3<f64>,
     target_translation: &Vector3<f64>,
-    prismatic: &[bool; 6],
-    held: &[bool; 6],
+    prismatic: &[bool; N],
+    held: &[bool; N],
     tolerance2: f64,
-    q: &mut [f64; 6],
-    sin_cos: &mut [(f64, f64); 6],
+    q: &mut [f64; N],
+    sin_cos: &mut [(f64, f64); N],
 ) -> bool
 where
-    F: Fn(&[(f64, f64); 6], &[f64; 6]) -> (Matrix3<f64>, Vector3<f64>),
+    F: Fn(&[(f64, f64); N], &[f64; N]) -> (Matrix3<f64>, Vector3<f64>),
 {
     let within = |e: &Vector6<f64>| {
         e.fixed_rows::<3>(0).norm_squared() <= tolerance2
@@ -94,8 +95,8 @@ where
         }
         // The Jacobian of the error in the free joints (held columns stay zero), by central
         // differences: exact for an error quadratic in a joint, as it is across a singularity.
-        let mut jacobian = Matrix6::zeros();
-        for j in (0..6).filter(|&j| !held[j]) {
+        let mut jacobian = SMatrix::<f64, 6, N>::zeros();
+        for j in (0..N).filter(|&j| !held[j]) {
             let at = |value: f64| {
                 let (mut moved, mut moved_sin_cos) = (*q, *sin_cos);
                 set(prismatic, j, value, &mut moved, &mut moved_sin_cos);
@@ -115,7 +116,7 @@ where
         if !solvable {
             return false;
         }
-        for j in 0..6 {
+        for j in 0..N {
             normal[(j, j)] += DAMPING * scale + if held[j] { scale } else { 0.0 };
         }
         let Some(cholesky) = normal.cholesky() else {
@@ -124,10 +125,10 @@ where
         let step = cholesky.solve(&(-(jacobian.transpose() * e)));
         // The full step, or a fraction of it if that lowers the error more (a step along a
         // direction the Jacobian nearly loses overshoots).
-        let mut best: Option<Candidate> = None;
+        let mut best: Option<Candidate<N>> = None;
         for fraction in [1.0, 0.5, 0.25, 0.125] {
             let (mut moved, mut moved_sin_cos) = (*q, *sin_cos);
-            for j in (0..6).filter(|&j| !held[j]) {
+            for j in (0..N).filter(|&j| !held[j]) {
                 set(
                     prismatic,
                     j,

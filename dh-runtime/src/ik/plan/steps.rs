@@ -483,6 +483,45 @@ impl Position {
         failures: &mut Failures,
         out: &mut [ArmBranch; 4],
     ) -> Result<usize, crate::IkError> {
+        self.solve_member(target, seed, 0.0, failures, out)
+    }
+
+    /// For axes 1 and 2 that meet, with joint 3 at its fold (see [`off_the_fold`]): the arm
+    /// branches of the member `member` ∈ (0, 1] of the family the pose fixes only to rounding
+    /// there, the point a set `member` · [`FOLD_MEMBERS`] · ρ off ω2 (ρ its distance from the
+    /// centre) rather than the least offset the pose needs, so that joints 1 and 2 turn it by
+    /// γ of subproblem 2 both ways and the joints after them trade along with it (the 7-joint
+    /// arms' stretched elbow: joints 3 and 5 trade, joints 2 and 6 move by up to
+    /// [`FOLD_MEMBERS`]); one branch each side of the fold. 0 branches for a point not at the
+    /// fold and for other positions.
+    #[cold]
+    pub fn solve_along_fold(
+        &self,
+        target: &Vector3<f64>,
+        seed: &[f64; 3],
+        member: f64,
+        failures: &mut Failures,
+        out: &mut [ArmBranch; 4],
+    ) -> usize {
+        if !(member > 0.0) || matches!(self, Position::Parallel { .. }) {
+            return 0;
+        }
+        self.solve_member(target, seed, member, failures, out)
+            .unwrap_or(0)
+    }
+
+    /// [`solve`](Self::solve) (`member` 0) or [`solve_along_fold`](Self::solve_along_fold).
+    #[inline(always)]
+    fn solve_member(
+        &self,
+        target: &Vector3<f64>,
+        seed: &[f64; 3],
+        member: f64,
+        failures: &mut Failures,
+        out: &mut [ArmBranch; 4],
+    ) -> Result<usize, crate::IkError> {
+        // A literal 0 on the common path: every test of it folds away.
+        let along_fold = member > 0.0;
         match self {
             Position::Parallel {
                 shoulder,
@@ -546,7 +585,14 @@ impl Position {
                             let a = rotate(axis, c, s, &vector(arm)) - vector(seen);
                             *slot = (Angle::from_cos_sin(c, s), a);
                         }
-                        n
+                        // Along the fold, one member each side of it, from the one value at
+                        // the fold itself too.
+                        if along_fold {
+                            thirds[1] = thirds[0];
+                            2
+                        } else {
+                            n
+                        }
                     }
                     Third::Prismatic {
                         direction,
@@ -596,15 +642,32 @@ impl Position {
                         // of the 7-joint arms): see `off_the_fold`.
                         let needed2 = alpha * alpha * (1.0 - dot12 * dot12);
                         let across_a2 = perpendicular(axis2, &a).norm_squared();
-                        if across_a2 < FOLD_NEAR * rho2 && across_a2 < needed2 {
-                            if let Some(shifted) =
-                                off_the_fold(axis, arm, seen, axis2, q3, needed2, rho2)
-                            {
-                                (q3, a) = shifted;
-                                along_a = dot(axis2, &a);
-                                alpha = (along_b - scale(*dot12, along_a)) * inverse;
+                        let at_fold = across_a2 < FOLD_NEAR * rho2;
+                        if at_fold && (across_a2 < needed2 || along_fold) {
+                            let (offset2, side, tolerance) = if along_fold {
+                                let r = member * FOLD_MEMBERS;
+                                let side = if first == 0 { 1.0 } else { -1.0 };
+                                (needed2 + r * r * rho2, side, FOLD_MEMBER_DISTANCE)
+                            } else {
+                                (needed2, 0.0, FOLD_DISTANCE)
+                            };
+                            let shifted = off_the_fold(
+                                axis, arm, seen, axis2, q3, offset2, rho2, side, tolerance,
+                            );
+                            match shifted {
+                                Some(shifted) => {
+                                    (q3, a) = shifted;
+                                    along_a = dot(axis2, &a);
+                                    alpha = (along_b - scale(*dot12, along_a)) * inverse;
+                                }
+                                None if along_fold => continue,
+                                None => {}
                             }
+                        } else if along_fold {
+                            continue;
                         }
+                    } else if along_fold {
+                        continue;
                     }
                     let (q3, a) = (&q3, &a);
                     let beta = (along_a - scale(*dot12, along_b)) * inverse;
@@ -813,6 +876,17 @@ const FOLD_NEAR: f64 = 1e-12;
 /// How much (relative) [`off_the_fold`] may change |a|²: rounding.
 const FOLD_DISTANCE: f64 = 1e-15;
 
+/// How far off ω2 (relative to ρ) [`Position::solve_along_fold`] puts the point at most: the
+/// joints that turn it (and the wrist after them) move by up to this (radians) along the family,
+/// over three times [`LIMIT_SNAP`](super::LIMIT_SNAP), which is how far beyond a limit the
+/// closed form's value of a joint at its limit comes out there.
+pub const FOLD_MEMBERS: f64 = 3e-7;
+
+/// How much (relative) [`Position::solve_along_fold`] may change |a|²: for the 7-joint arms
+/// [`FOLD_MEMBERS`] changes it by some 1e-13 (the distance by 1e-13 m, well within the
+/// verification's tolerance).
+const FOLD_MEMBER_DISTANCE: f64 = 1e-12;
+
 /// Joint 3 of an arm whose axes 1 and 2 meet, `q3` at (or within √(rounding) of) the fold of
 /// the distance it sets (the point at its farthest or nearest from where the axes meet), where
 /// `a` (the point seen from there) lies on ω2 within √(rounding) times the arm: joints 1 and 2
@@ -822,9 +896,11 @@ const FOLD_DISTANCE: f64 = 1e-15;
 /// and q2 keeps its seed: the pose is then missed by all of b's offset, which no local step on
 /// the joints closes, as q2 sets the plane the elbow would have to bend in). Moves q3 the least
 /// that gives |a ⟂ ω2|² = `needed2` (γ = 0; to first order: a ⟂ ω2 + δ (ω3 × R3 arm) ⟂ ω2),
-/// which at the fold leaves |a|² = `rho2` within rounding ([`FOLD_DISTANCE`]; `None`
-/// otherwise).
+/// which at the fold leaves |a|² = `rho2` within rounding (`tolerance`, relative: [`FOLD_DISTANCE`];
+/// `None` otherwise). With `side` ±1 the root that puts the point on that side of the fold
+/// (its offset from ω2 along ±the velocity) instead ([`Position::solve_along_fold`]).
 #[cold]
+#[allow(clippy::too_many_arguments)]
 fn off_the_fold(
     axis3: &[f64; 3],
     arm: &[f64; 3],
@@ -833,6 +909,8 @@ fn off_the_fold(
     q3: Angle,
     needed2: f64,
     rho2: f64,
+    side: f64,
+    tolerance: f64,
 ) -> Option<(Angle, Vector3<f64>)> {
     let (s, c) = q3.sin_cos;
     let turned = rotate(axis3, c, s, &vector(arm));
@@ -845,7 +923,10 @@ fn off_the_fold(
         return None;
     }
     let root = math::sqrt(discriminant);
-    let delta = if p > 0.0 {
+    // The offset afterwards is across + δ velocity, whose component along the velocity is
+    // (p + δ q) / |velocity| = ±root / |velocity|: the sign of the root is the side.
+    let plus = if side == 0.0 { p > 0.0 } else { side > 0.0 };
+    let delta = if plus {
         (root - p) / q
     } else {
         -(root + p) / q
@@ -854,7 +935,7 @@ fn off_the_fold(
     let (c, s) = (c * cd - s * sd, s * cd + c * sd);
     let a = rotate(axis3, c, s, &vector(arm)) - vector(seen);
     // NaN-failing: a shift that is not finite is refused too.
-    let kept = (a.norm_squared() - rho2).abs() <= FOLD_DISTANCE * rho2;
+    let kept = (a.norm_squared() - rho2).abs() <= tolerance * rho2;
     kept.then(|| (Angle::from_cos_sin(c, s), a))
 }
 
