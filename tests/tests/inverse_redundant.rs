@@ -369,9 +369,9 @@ fn iiwa14_stretched_elbow_is_exact() {
         }
         checked += 1;
         let pose = Iiwa14.forward(&source);
-        // Still open (robots/fuzz/open/README.md): near the fold joints 3 and 5 trade along a
-        // family the pose fixes only to rounding, and the member the plan takes can lie outside
-        // joint 3's or 1's limits; farther off the fold (1e-7) a branch can still miss.
+        // Near the fold joints 3 and 5 trade along a family the pose fixes only to rounding;
+        // where the member the plan takes lies outside joint 3's or 1's limits the plan searches
+        // the family for one within them (`Spherical::fold_within_limits`).
         let Ok(generated) = Iiwa14.inverse_at(&pose, source[6]) else {
             unsolved += 1;
             continue;
@@ -396,6 +396,6 @@ fn iiwa14_stretched_elbow_is_exact() {
             );
         }
     }
-    // 7 of the 2 000 when this was written.
-    assert!(unsolved <= 20, "{unsolved} of {checked} unsolved");
+    // 7 of the 2 000 before the search along the fold.
+    assert_eq!(unsolved, 0, "{unsolved} of {checked} unsolved");
 }

@@ -896,8 +896,8 @@ const FOLD_MEMBER_DISTANCE: f64 = 1e-12;
 /// and q2 keeps its seed: the pose is then missed by all of b's offset, which no local step on
 /// the joints closes, as q2 sets the plane the elbow would have to bend in). Moves q3 the least
 /// that gives |a ⟂ ω2|² = `needed2` (γ = 0; to first order: a ⟂ ω2 + δ (ω3 × R3 arm) ⟂ ω2),
-/// which at the fold leaves |a|² = `rho2` within rounding (`tolerance`, relative: [`FOLD_DISTANCE`];
-/// `None` otherwise). With `side` ±1 the root that puts the point on that side of the fold
+/// which at the fold leaves |a|² where joint 3 put it within rounding (`tolerance`, relative to
+/// `rho2`: [`FOLD_DISTANCE`]; `None` otherwise). With `side` ±1 the root that puts the point on that side of the fold
 /// (its offset from ω2 along ±the velocity) instead ([`Position::solve_along_fold`]).
 #[cold]
 #[allow(clippy::too_many_arguments)]
@@ -914,7 +914,8 @@ fn off_the_fold(
 ) -> Option<(Angle, Vector3<f64>)> {
     let (s, c) = q3.sin_cos;
     let turned = rotate(axis3, c, s, &vector(arm));
-    let across = perpendicular(axis2, &(turned - vector(seen)));
+    let unshifted = turned - vector(seen);
+    let across = perpendicular(axis2, &unshifted);
     let velocity = perpendicular(axis2, &super::super::subproblems::cross(axis3, &turned));
     // |across + δ velocity|² = needed2: the root of least |δ| (moving away from the fold).
     let (p, q) = (across.dot(&velocity), velocity.norm_squared());
@@ -934,8 +935,10 @@ fn off_the_fold(
     let (sd, cd) = trig::sin_cos(delta);
     let (c, s) = (c * cd - s * sd, s * cd + c * sd);
     let a = rotate(axis3, c, s, &vector(arm)) - vector(seen);
-    // NaN-failing: a shift that is not finite is refused too.
-    let kept = (a.norm_squared() - rho2).abs() <= tolerance * rho2;
+    // NaN-failing: a shift that is not finite is refused too. Measured from the unshifted
+    // distance, not ρ²: at the fold the elbow's step may have clamped a ρ a little beyond the
+    // reach, which is the pose's rounding and not the shift's.
+    let kept = (a.norm_squared() - unshifted.norm_squared()).abs() <= tolerance * rho2;
     kept.then(|| (Angle::from_cos_sin(c, s), a))
 }
 
