@@ -557,11 +557,11 @@ fn snap_onto_limits(
     (rotation, translation): (&Matrix3<f64>, &Vector3<f64>),
 ) -> bool {
     let mut moved = [false; 7];
-    for j in 0..7 {
-        let Some((lower, upper)) = limits[j] else {
+    for (j, &pair) in limits.iter().enumerate() {
+        let Some((lower, upper)) = pair else {
             continue;
         };
-        if equivalent_range(q[j], limits[j]).1 > 0 {
+        if equivalent_range(q[j], pair).1 > 0 {
             continue;
         }
         let (gap, nearest) = nearest_outside(q[j], lower, upper);

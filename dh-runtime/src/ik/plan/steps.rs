@@ -503,11 +503,12 @@ impl Position {
         failures: &mut Failures,
         out: &mut [ArmBranch; 4],
     ) -> usize {
-        if !(member > 0.0) || matches!(self, Position::Parallel { .. }) {
-            return 0;
+        if member > 0.0 && matches!(self, Position::Intersecting { .. }) {
+            self.solve_member(target, seed, member, failures, out)
+                .unwrap_or(0)
+        } else {
+            0
         }
-        self.solve_member(target, seed, member, failures, out)
-            .unwrap_or(0)
     }
 
     /// [`solve`](Self::solve) (`member` 0) or [`solve_along_fold`](Self::solve_along_fold).
