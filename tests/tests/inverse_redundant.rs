@@ -399,3 +399,30 @@ fn iiwa14_stretched_elbow_is_exact() {
     // 7 of the 2 000 when this was written.
     assert!(unsolved <= 20, "{unsolved} of {checked} unsolved");
 }
+
+/// `path_acceleration` (the Jacobian's derivative along a direction, from its own columns, that
+/// `inverse_nearest`'s joint-space Newton uses) against central differences of the generated
+/// Jacobian, along random directions at random configurations of both arms.
+#[test]
+fn path_acceleration_is_the_jacobians_derivative() {
+    use dh_runtime::ik::plan::path_acceleration;
+    fn check<K: Jacobian<7>>(robot: &K, description: &Description, seed: u64) {
+        let mut rng = SplitMix64::new(seed);
+        for _ in 0..200 {
+            let q = random_joints(description, &mut rng);
+            let n = SMatrix::<f64, 7, 1>::from_fn(|_, _| rng.uniform(-1.0, 1.0));
+            let h = 1e-5;
+            let shifted = |s: f64| -> [f64; 7] { std::array::from_fn(|j| q[j] + s * n[j]) };
+            let difference =
+                (robot.jacobian(&shifted(h)) - robot.jacobian(&shifted(-h))) / (2.0 * h) * n;
+            let exact = path_acceleration(&robot.jacobian(&q), &n);
+            assert!(
+                (exact - difference).amax() <= 1e-7 * (1.0 + difference.amax()),
+                "{}: at {q:?} along {n:?}: {exact:?}, differences {difference:?}",
+                description.name
+            );
+        }
+    }
+    check(&Iiwa14, &Iiwa14::DESCRIPTION, 78);
+    check(&Panda, &Panda::DESCRIPTION, 79);
+}

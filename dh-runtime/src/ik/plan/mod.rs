@@ -56,8 +56,8 @@ pub use families::{Branch, BranchSide, Family, Parallel, Spherical};
 pub use family_search::FreeParameter;
 pub use position_only::most_position_solutions;
 pub use projection::{
-    nearest_on_family, CURVATURE_TRUST, LONGEST_SLIDE, PROJECTION_CONVERGED, PROJECTION_ITERATIONS,
-    RANK_PIVOT,
+    nearest_on_family, path_acceleration, CURVATURE_TRUST, LONGEST_SLIDE, PROJECTION_CONVERGED,
+    PROJECTION_ITERATIONS, RANK_PIVOT,
 };
 pub use redundant::{
     Held, Redundant, Verify7, BRANCH_MISSING, CONVERGED_STEP, FOLD_NEIGHBOUR, LIMIT_MARGIN,

@@ -6,8 +6,9 @@
 //! minimum-norm step that cancels the pose error to first order (the component that brings `q`
 //! back onto the curve, quadratically convergent) plus a step along the curve's unit tangent `n`
 //! (the Jacobian's null direction) that zeroes the distance's slope `n · (q − c)`: Newton on that
-//! slope, its second derivative `1 + n′ · (q − c)` estimated by the secant over the last two
-//! iterates (1, Gauss–Newton, until there are two). That is the numeric solver's first step from
+//! slope, its second derivative `1 + q″ · (q − c)` exact, from the curve's acceleration `q″`
+//! ([`path_acceleration`]: the Jacobian's derivative along `n`, from its own columns), so that the
+//! whole step converges quadratically (three to five iterations). That is the numeric solver's first step from
 //! `c` (the projection of `c` onto the linearised curve), followed by a search along the curve,
 //! and converges to the stationary point of the distance on the branch the seed projects onto.
 //!
@@ -21,13 +22,17 @@ use nalgebra::{Isometry3, SMatrix, Vector6};
 use super::LIMIT_MARGIN;
 use crate::Limits;
 
-/// At most this many iterations; from a seed within ~0.1 rad of the family five to eight do.
+/// At most this many iterations; from a seed within ~0.1 rad of the family three to five do.
 pub const PROJECTION_ITERATIONS: usize = 16;
 /// Converged when the step's two parts are at most this long (joint-space norm, radians): the
-/// closed-form snap then lands within rounding of the stationary point.
-pub const PROJECTION_CONVERGED: f64 = 1e-12;
-/// The secant's estimate of the distance's second derivative along the curve is used only within
-/// `[1 / CURVATURE_TRUST, CURVATURE_TRUST]` (the Gauss–Newton value is 1); outside, 1.
+/// iteration converges quadratically, so the point after such a step is within about its square
+/// of the stationary point (over 20 000 seeds per arm, continuing the iteration afterwards moved
+/// it by at most 1.5e-11 rad), and the closed-form snap lands within rounding of it.
+pub const PROJECTION_CONVERGED: f64 = 1e-7;
+/// The distance's second derivative along the curve is used only within
+/// `[1 / CURVATURE_TRUST, CURVATURE_TRUST]` (the Gauss–Newton value is 1), clamped outside: near a
+/// point where the family curves around `current` as tightly as its distance, Newton's steps
+/// would run off.
 pub const CURVATURE_TRUST: f64 = 4.0;
 /// A diagonal entry of the Jacobian's R factor below this: the Jacobian has lost rank (the
 /// arm's seven joints are singular) and the iteration stops.
@@ -55,66 +60,31 @@ pub fn nearest_on_family(
 ) -> Option<[f64; 7]> {
     let c = Column7::from_column_slice(current);
     let mut q = Column7::from_column_slice(start);
-    // The previous iterate's slope along its (oriented) tangent, and the tangent itself.
-    let mut previous: Option<(f64, Column7, Column7)> = None;
+    // The previous iterate's tangent, to keep the orientation along the curve.
+    let mut previous: Option<Column7> = None;
     for _ in 0..PROJECTION_ITERATIONS {
         let (pose, jacobian) = forward_with_jacobian(&q.into());
         let error = pose_error(target, &pose);
-        // J = L Bᵀ (B: 7 × 6 orthonormal columns spanning the rows of J, L lower triangular),
-        // so that neither step squares J's condition number (the normal equations' J Jᵀ leave
-        // ~1e-9 of rounding in the tangent of these arms).
-        let (basis, lower) = row_basis(&jacobian)?;
-        // Onto the curve: the minimum-norm δ with J δ = error, δ = B L⁻¹ error.
-        let mut y = [0.0; 6];
-        for i in 0..6 {
-            let known: f64 = (0..i).map(|j| lower[i][j] * y[j]).sum();
-            y[i] = (error[i] - known) / lower[i][i];
-        }
-        let onto: Column7 = (0..6).map(|i| basis[i] * y[i]).sum();
-        // The curve's unit tangent: the null direction (I − B Bᵀ) e_k of the joint k that the
-        // rows of J leave most free, projected twice for orthogonality to rounding.
-        let free = (0..7)
-            .map(|k| 1.0 - basis.iter().map(|b| b[k] * b[k]).sum::<f64>())
-            .enumerate()
-            .fold((0, f64::NEG_INFINITY), |best, (k, p)| {
-                if p > best.1 {
-                    (k, p)
-                } else {
-                    best
-                }
-            });
-        let mut tangent = Column7::zeros();
-        tangent[free.0] = 1.0;
-        for _ in 0..2 {
-            for b in &basis {
-                tangent -= b * b.dot(&tangent);
-            }
-        }
-        let length = tangent.norm();
-        if !(onto.iter().all(|x| x.is_finite()) && length > 0.0) {
+        // The minimum-norm solutions of J δ = b and the null direction, by elimination.
+        let factors = Elimination::new(&jacobian)?;
+        // Onto the curve: the minimum-norm δ with J δ = error.
+        let onto = factors.minimum_norm(&error);
+        let mut tangent = factors.null_direction();
+        if !onto.iter().all(|x| x.is_finite()) {
             return None;
         }
-        tangent /= length;
-        if let Some((_, _, last)) = &previous {
-            if tangent.dot(last) < 0.0 {
-                tangent = -tangent;
-            }
+        if previous.is_some_and(|last| tangent.dot(&last) < 0.0) {
+            tangent = -tangent;
         }
-        // The distance's slope along the tangent, and its derivative by the secant.
+        // The distance's slope along the tangent and its second derivative 1 + q″ · (q − c),
+        // with the curve's acceleration q″ the minimum-norm solution of J q″ = −(dJ/ds) n (it is
+        // orthogonal to n, the tangent being of unit length): Newton, quadratically convergent.
         let offset = q - c;
         let slope = tangent.dot(&offset);
-        let mut curvature = 1.0;
-        if let Some((last_slope, last_q, _)) = &previous {
-            let moved = tangent.dot(&(q - last_q));
-            if moved != 0.0 {
-                let secant = (slope - last_slope) / moved;
-                if (1.0 / CURVATURE_TRUST..=CURVATURE_TRUST).contains(&secant) {
-                    curvature = secant;
-                }
-            }
-        }
+        let bend = factors.minimum_norm(&-path_acceleration(&jacobian, &tangent));
+        let curvature = (1.0 + bend.dot(&offset)).clamp(1.0 / CURVATURE_TRUST, CURVATURE_TRUST);
         let first = previous.is_none();
-        previous = Some((slope, q, tangent));
+        previous = Some(tangent);
         let landed = q + onto;
         // From `current` off the family the slope is 0: onto the family first.
         let slide = if !first {
@@ -130,29 +100,145 @@ pub fn nearest_on_family(
     None
 }
 
-/// An orthonormal basis `B` of the row space of `jacobian` and the lower-triangular `L` with
-/// `J = L Bᵀ` (Gram–Schmidt on the rows, each orthogonalised twice); `None` when a row is
-/// within [`RANK_PIVOT`] of the span of those before it (the Jacobian has lost rank).
-fn row_basis(jacobian: &SMatrix<f64, 6, 7>) -> Option<([Column7; 6], [[f64; 6]; 6])> {
-    let mut basis = [Column7::zeros(); 6];
-    let mut lower = [[0.0; 6]; 6];
-    for i in 0..6 {
-        let mut row: Column7 = jacobian.row(i).transpose();
-        for _ in 0..2 {
-            for j in 0..i {
-                let coefficient = basis[j].dot(&row);
-                row -= basis[j] * coefficient;
-                lower[i][j] += coefficient;
+/// `(dJ/ds) n`, the rate of change of the base-frame Jacobian `jacobian` (columns `[v; ω]`, any
+/// mix of revolute and prismatic joints) along the joint direction `n`, applied to `n`: the
+/// tool's spatial acceleration at unit speed along `n` with no joint acceleration. From the
+/// columns alone: for joints `j < i`, `∂(vᵢ, ωᵢ)/∂q_j = (ω_j × vᵢ, ω_j × ωᵢ)` (joint j turns
+/// column i rigidly); for `j ≥ i`, `(ωᵢ × v_j, 0)` (joint j moves only the tool point).
+pub fn path_acceleration(jacobian: &SMatrix<f64, 6, 7>, n: &Column7) -> Vector6<f64> {
+    let column = |i: usize, from: usize| {
+        [
+            jacobian[(from, i)],
+            jacobian[(from + 1, i)],
+            jacobian[(from + 2, i)],
+        ]
+    };
+    // Σ_{j<i} n_j ω_j and Σ_{j≥i} n_j v_j, updated as i grows.
+    let mut turned = [0.0; 3];
+    let mut moved = [0.0; 3];
+    for j in 0..7 {
+        let linear = column(j, 0);
+        for k in 0..3 {
+            moved[k] += linear[k] * n[j];
+        }
+    }
+    let (mut v, mut w) = ([0.0; 3], [0.0; 3]);
+    for i in 0..7 {
+        let (linear, angular) = (column(i, 0), column(i, 3));
+        let (a, b, c) = (
+            cross(&turned, &linear),
+            cross(&angular, &moved),
+            cross(&turned, &angular),
+        );
+        for k in 0..3 {
+            v[k] += (a[k] + b[k]) * n[i];
+            w[k] += c[k] * n[i];
+            turned[k] += angular[k] * n[i];
+            moved[k] -= linear[k] * n[i];
+        }
+    }
+    Vector6::new(v[0], v[1], v[2], w[0], w[1], w[2])
+}
+
+#[inline(always)]
+fn cross(a: &[f64; 3], b: &[f64; 3]) -> [f64; 3] {
+    [
+        a[1] * b[2] - a[2] * b[1],
+        a[2] * b[0] - a[0] * b[2],
+        a[0] * b[1] - a[1] * b[0],
+    ]
+}
+
+/// Gaussian elimination with row pivoting of a 6 × 7 Jacobian's transpose: `P Jᵀ = L U`, L
+/// 7 × 6 unit lower trapezoidal, the joint left last by the pivoting the one the rows of J leave
+/// most free. Its null direction and the minimum-norm solutions of `J δ = b` follow by
+/// substitution, at a fraction of the cost of an orthogonal factorisation and with J's condition
+/// number, not its square (the normal equations' J Jᵀ leave ~1e-9 rad of rounding in the tangent
+/// of these arms).
+struct Elimination {
+    /// Row `i` (pivot order): L's multipliers left of the diagonal, U from it on (the last row:
+    /// L's multipliers only).
+    m: [[f64; 6]; 7],
+    /// The joint that row `i` (pivot order) is.
+    joints: [usize; 7],
+    /// The unit null direction, in the joints' order.
+    null: [f64; 7],
+}
+
+impl Elimination {
+    /// The elimination of `jacobian`; `None` when a pivot is below [`RANK_PIVOT`] (the Jacobian
+    /// has lost rank).
+    fn new(jacobian: &SMatrix<f64, 6, 7>) -> Option<Elimination> {
+        let mut m: [[f64; 6]; 7] =
+            core::array::from_fn(|joint| core::array::from_fn(|row| jacobian[(row, joint)]));
+        let mut joints = [0, 1, 2, 3, 4, 5, 6];
+        // Constant loop bounds (the tests inside) let the loops unroll without bounds checks.
+        for k in 0..6 {
+            let mut pivot = k;
+            for i in 0..7 {
+                if i > k && m[i][k].abs() > m[pivot][k].abs() {
+                    pivot = i;
+                }
+            }
+            // `!(x >= p)` also refuses NaN.
+            if !(m[pivot][k].abs() >= RANK_PIVOT) {
+                return None;
+            }
+            m.swap(k, pivot);
+            joints.swap(k, pivot);
+            let top = m[k];
+            let inverse = 1.0 / top[k];
+            for row in m.iter_mut().skip(k + 1) {
+                let factor = row[k] * inverse;
+                row[k] = factor;
+                for j in 0..6 {
+                    if j > k {
+                        row[j] -= factor * top[j];
+                    }
+                }
             }
         }
-        let norm = row.norm();
-        if norm.is_nan() || norm < RANK_PIVOT {
-            return None;
+        // J n = 0 ⇔ Lᵀ P n = 0: the last joint at 1, L₁ᵀ z = −l₇ by back substitution.
+        let mut z = [0.0; 7];
+        z[6] = 1.0;
+        for i in (0..6).rev() {
+            let known: f64 = (i + 1..7).map(|j| m[j][i] * z[j]).sum();
+            z[i] = -known;
         }
-        lower[i][i] = norm;
-        basis[i] = row / norm;
+        let length = z.iter().map(|v| v * v).sum::<f64>().sqrt();
+        let mut null = [0.0; 7];
+        for i in 0..7 {
+            null[joints[i]] = z[i] / length;
+        }
+        Some(Elimination { m, joints, null })
     }
-    Some((basis, lower))
+
+    /// The minimum-norm δ with J δ = b: Uᵀ y = b, L₁ᵀ z = y with the last joint at 0, less the
+    /// component along the null direction.
+    fn minimum_norm(&self, b: &Vector6<f64>) -> Column7 {
+        let m = &self.m;
+        let mut y = [0.0; 6];
+        for i in 0..6 {
+            let known: f64 = (0..i).map(|k| m[k][i] * y[k]).sum();
+            y[i] = (b[i] - known) / m[i][i];
+        }
+        let mut z = [0.0; 6];
+        for i in (0..6).rev() {
+            let known: f64 = (i + 1..6).map(|j| m[j][i] * z[j]).sum();
+            z[i] = y[i] - known;
+        }
+        let mut delta = [0.0; 7];
+        for i in 0..6 {
+            delta[self.joints[i]] = z[i];
+        }
+        let along: f64 = (0..7).map(|j| delta[j] * self.null[j]).sum();
+        Column7::from_fn(|j, _| delta[j] - along * self.null[j])
+    }
+
+    /// The unit null direction of J.
+    fn null_direction(&self) -> Column7 {
+        Column7::from_column_slice(&self.null)
+    }
 }
 
 /// The step `slide` along the unit `tangent` from `q` clipped to the interval of steps that keep
