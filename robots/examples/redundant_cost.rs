@@ -119,7 +119,7 @@ where
         let fast = nearest_on_family(&seed, &seed, &pose, &limits, |q: &[f64; 7]| {
             robot.forward_with_jacobian(q)
         });
-        if fast.is_none_or(|p| distance(&p, &ours) > 1e-7) {
+        if fast.is_none_or(|p| distance(&p.point, &ours) > 1e-7) {
             fell_back += 1;
         }
         let (d_ours, d_search) = (distance(&ours, &seed), distance(&searched, &seed));

@@ -195,12 +195,13 @@ where
          closer than ours), worst position {worst_position:e} m",
         description.name
     );
-    // The search is local: where two branches come close (near singularities of the six
-    // joints) or a joint limit cuts the seed's branch, it can end on a farther branch than the
-    // numeric solver's: 118 of 99 999 seeds on the iiwa, 172 of 100 000 on the Panda (0.12 %,
-    // 0.17 %; the search over the parameter alone, before the joint-space start: about 0.5 %).
+    // Where the numeric solver still lands nearer (10 of 99 999 seeds on the iiwa, 19 of 100 000
+    // on the Panda; 118 and 172 before the numeric solver's answer became a further start near
+    // the seven joints' singularities): near a singularity that the estimate of the smallest
+    // singular value misses, or (the cases looked at) at a joint limit the family runs nearly
+    // along, where the numeric solver clamps onto the limit and lands 1e-9 to 3e-9 rad nearer.
     assert!(
-        numeric_closer * 400 <= compared && source_closer * 100 <= checked,
+        numeric_closer * 2000 <= compared && source_closer * 100 <= checked,
         "{}: the numeric solver was closer {numeric_closer} times in {compared} (first: {}), \
          the source {source_closer} times in {checked}",
         description.name,

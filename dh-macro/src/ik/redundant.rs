@@ -132,7 +132,8 @@ pub fn emit(
             /// The solution closest to `current` over the whole family (every joint weighted 1):
             /// the family's point nearest `current` found in joint space with the generated
             /// Jacobian, snapped onto the closed form at its free parameter (else a search over the
-            /// free parameter seeded at `free_of(current)`); the answer is an exact closed-form
+            /// free parameter seeded at `free_of(current)`; near a singularity of the seven joints
+            /// the numeric solver's answer is followed too); the answer is an exact closed-form
             /// solution within the limits (see `dh_runtime::ik::plan::Redundant::nearest`).
             #[inline]
             fn inverse_nearest(
@@ -154,6 +155,16 @@ pub fn emit(
                         )
                     },
                     |q: &[f64; 7]| ::dh_runtime::Jacobian::forward_with_jacobian(self, q),
+                    || {
+                        ::dh_runtime::numeric_ik::inverse_nearest_generated(
+                            self,
+                            &Self::DESCRIPTION.joints,
+                            pose,
+                            current,
+                            &::dh_runtime::numeric_ik::NumericIkOptions::DEFAULT,
+                        )
+                        .ok()
+                    },
                 )
             }
         }

@@ -56,12 +56,13 @@ pub use families::{Branch, BranchSide, Family, Parallel, Spherical};
 pub use family_search::FreeParameter;
 pub use position_only::most_position_solutions;
 pub use projection::{
-    nearest_on_family, path_acceleration, CURVATURE_TRUST, LONGEST_SLIDE, PROJECTION_CONVERGED,
-    PROJECTION_ITERATIONS, RANK_PIVOT,
+    nearest_on_family, path_acceleration, OnFamily, CURVATURE_TRUST, LONGEST_SLIDE,
+    PROJECTION_CONVERGED, PROJECTION_ITERATIONS, RANK_PIVOT,
 };
 pub use redundant::{
-    Held, Redundant, Verify7, BRANCH_MISSING, CONVERGED_STEP, FOLD_NEIGHBOUR, LIMIT_MARGIN,
-    MORE_STARTS, NEAREST_OFFSETS, NEAREST_SCAN, NEAREST_STEPS, RUNNER_UP, SNAP_TOLERANCE,
+    Held, Redundant, Verify7, BRANCH_MISSING, CONVERGED_STEP, EXACT_POSE, FOLD_NEIGHBOUR,
+    LIMIT_MARGIN, MORE_STARTS, NEAREST_OFFSETS, NEAREST_SCAN, NEAREST_STEPS, NEAR_SINGULAR,
+    RUNNER_UP, SNAP_TOLERANCE,
 };
 pub use sink::{
     Mode, LIMIT_SNAP, SNAPPED_TOLERANCE, VERIFY_ANGLE_TOLERANCE, VERIFY_POSITION_TOLERANCE,

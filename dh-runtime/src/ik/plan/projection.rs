@@ -44,20 +44,32 @@ type Column7 = SMatrix<f64, 7, 1>;
 /// outside its limits that the curve barely moves is not brought back by a long excursion.
 pub const LONGEST_SLIDE: f64 = 1.0;
 
+/// What [`nearest_on_family`] found.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct OnFamily {
+    /// The configuration.
+    pub point: [f64; 7],
+    /// An estimate (from above, by three steps of inverse iteration) of the Jacobian's smallest
+    /// singular value at its last iterate: small near the arm's singularities, where another
+    /// part of the family may pass closer to `current`.
+    pub conditioning: f64,
+}
+
 /// The configuration on the family of `target` near `current` where the squared distance to
 /// `current` is stationary along the family (a local minimum unless the family curves around
 /// `current` more tightly than its distance), or where the branch meets a joint limit
 /// (`limits`, of the seven joints) on the way there; by the iteration of the module docs from
 /// `start` (`current` itself, or a point of the family) on `forward_with_jacobian` (the tool pose
-/// and the base-frame Jacobian, rows `[v; ω]`). `None` when the Jacobian loses rank, the limits
-/// cannot be met along the curve, or the iteration does not converge.
+/// and the base-frame Jacobian, rows `[v; ω]`), with an estimate of the Jacobian's smallest
+/// singular value there. `None` when the Jacobian loses rank, the limits cannot be met along the
+/// curve, or the iteration does not converge.
 pub fn nearest_on_family(
     current: &[f64; 7],
     start: &[f64; 7],
     target: &Isometry3<f64>,
     limits: &[Option<Limits>; 7],
     forward_with_jacobian: impl Fn(&[f64; 7]) -> (Isometry3<f64>, SMatrix<f64, 6, 7>),
-) -> Option<[f64; 7]> {
+) -> Option<OnFamily> {
     let c = Column7::from_column_slice(current);
     let mut q = Column7::from_column_slice(start);
     // The previous iterate's tangent, to keep the orientation along the curve.
@@ -94,7 +106,10 @@ pub fn nearest_on_family(
         };
         q = landed + tangent * slide;
         if onto.norm() <= PROJECTION_CONVERGED && slide.abs() <= PROJECTION_CONVERGED {
-            return Some(q.into());
+            return Some(OnFamily {
+                point: q.into(),
+                conditioning: factors.smallest_singular_value(),
+            });
         }
     }
     None
@@ -235,6 +250,43 @@ impl Elimination {
         Column7::from_fn(|j, _| delta[j] - along * self.null[j])
     }
 
+    /// The y with Jᵀ y = x for an x in the row space of J: L₁ w = (P x)₁…₆, U y = w.
+    fn transposed_solve(&self, x: &Column7) -> [f64; 6] {
+        let m = &self.m;
+        let mut w = [0.0; 6];
+        for i in 0..6 {
+            let known: f64 = (0..i).map(|k| m[i][k] * w[k]).sum();
+            w[i] = x[self.joints[i]] - known;
+        }
+        let mut y = [0.0; 6];
+        for i in (0..6).rev() {
+            let known: f64 = (i + 1..6).map(|j| m[i][j] * y[j]).sum();
+            y[i] = (w[i] - known) / m[i][i];
+        }
+        y
+    }
+
+    /// An estimate of J's smallest singular value: `1 / |J⁺ b|` after three steps of inverse
+    /// iteration `b ← (J Jᵀ)⁻¹ b = J⁺ᵀ J⁺ b` (normalised) from a fixed start; from above, and
+    /// converging fastest where it matters, near a singularity.
+    fn smallest_singular_value(&self) -> f64 {
+        let mut b = Vector6::new(0.5, -0.4, 0.3, 0.6, -0.2, 0.7).normalize();
+        let mut inverse_norm = 0.0;
+        for round in 0..3 {
+            let v = self.minimum_norm(&b);
+            inverse_norm = v.norm();
+            if round < 2 {
+                b = Vector6::from(self.transposed_solve(&v));
+                let length = b.norm();
+                if !(length > 0.0) {
+                    break;
+                }
+                b /= length;
+            }
+        }
+        1.0 / inverse_norm
+    }
+
     /// The unit null direction of J.
     fn null_direction(&self) -> Column7 {
         Column7::from_column_slice(&self.null)
@@ -278,7 +330,7 @@ fn within_limits(
 
 /// The pose error that the Jacobian's rows `[v; ω]` move: the position difference, then the
 /// rotation vector of `R_target · R⁻¹`, both in the base frame.
-fn pose_error(target: &Isometry3<f64>, pose: &Isometry3<f64>) -> Vector6<f64> {
+pub(super) fn pose_error(target: &Isometry3<f64>, pose: &Isometry3<f64>) -> Vector6<f64> {
     let position = target.translation.vector - pose.translation.vector;
     let rotation = (target.rotation * pose.rotation.inverse()).scaled_axis();
     Vector6::new(

@@ -19,7 +19,7 @@ use alloc::borrow::Cow;
 use nalgebra::{Isometry3, Matrix3, Matrix6, SMatrix, Vector3, Vector6};
 
 use super::family_search::{max_difference, squared_distance};
-use super::projection::nearest_on_family;
+use super::projection::{nearest_on_family, pose_error};
 use super::{FreeParameter, Mode, Plan};
 use crate::{trig, IkError, Limits, Solutions};
 
@@ -60,6 +60,15 @@ impl<F: Fn(&[(f64, f64); 7], &[f64; 7]) -> (Matrix3<f64>, Vector3<f64>)> Verify7
 /// point [`Redundant::nearest`] found for it to be that point's solution: the point is on the
 /// family to rounding, so only a different branch is farther.
 pub const SNAP_TOLERANCE: f64 = 1e-7;
+/// Below this estimate of the seven joints' smallest singular value at the joint-space point
+/// found ([`OnFamily::conditioning`](super::OnFamily::conditioning)), [`Redundant::nearest`] also
+/// follows the family from the numeric solver's answer (about 6 % of random seeds; there all but
+/// about 1 in 20 000 of the cases where the numeric solver lands nearer).
+pub const NEAR_SINGULAR: f64 = 0.01;
+/// How closely (metres, radians) a solution that [`Redundant::nearest`] reaches from a further
+/// start (another solution, the numeric solver's answer) must reproduce the pose to be taken: the
+/// answer is exact to 1e-12 (half that, for the rounding of the check itself).
+pub const EXACT_POSE: f64 = 5e-13;
 /// How many times [`FreeParameter::nearest`] steps the parameter at most.
 pub const NEAREST_STEPS: usize = 16;
 /// A step of the parameter (radians) below which [`FreeParameter::nearest`] stops.
@@ -247,10 +256,15 @@ impl Redundant {
     /// [`SNAP_TOLERANCE`] of it (one `solve`). The other solutions there within [`RUNNER_UP`]
     /// of `current` (up to [`MORE_STARTS`]; only near singularities of the six joints, where
     /// branches come close) are followed along their own branches the same way, and the nearest
-    /// of all is returned. Where a branch's stationary point lies beyond a joint limit, its
-    /// point is where it meets the limit. When the first point fails (the Jacobian loses rank,
-    /// the iteration does not converge, no closed-form solution is there) a search over the held
-    /// joint's value, seeded at `free_of(current)`: see [`FreeParameter::nearest`].
+    /// of all is returned. Where the seven joints are near a singularity (the estimate of their
+    /// Jacobian's smallest singular value at the point below [`NEAR_SINGULAR`]) two parts of
+    /// the family pass close to the seed: `numeric` (the numeric solver from `current`) is run
+    /// and, when its answer is nearer, its branch is followed the same way. Where a branch's
+    /// stationary point lies beyond a joint limit, its point is where it meets the limit. When
+    /// the first point fails (the Jacobian loses rank, the iteration does not converge, no
+    /// closed-form solution is there) the branch of the numeric solver's answer is followed the
+    /// same way, and when that fails too, a search over the held joint's value, seeded at
+    /// `free_of(current)`: see [`FreeParameter::nearest`].
     ///
     /// Errors: a non-finite `current` is [`IkError::InvalidJoints`]; when no value tried has a
     /// solution, the error `solve` gave at the seed's value (which names the blocking joint).
@@ -260,6 +274,7 @@ impl Redundant {
         current: &[f64; 7],
         mut solve: impl FnMut(f64, &mut Solutions<7, C>) -> Result<(), IkError>,
         forward_with_jacobian: impl Fn(&[f64; 7]) -> (Isometry3<f64>, SMatrix<f64, 6, 7>),
+        numeric: impl FnOnce() -> Option<[f64; 7]>,
     ) -> Result<[f64; 7], IkError> {
         if !current.iter().all(|x| x.is_finite()) {
             return Err(IkError::InvalidJoints {
@@ -269,37 +284,110 @@ impl Redundant {
         let limits = self.joint_limits();
         let mut set = Solutions::<7, C>::new();
         let start = nearest_on_family(current, current, pose, &limits, &forward_with_jacobian);
-        if let Some(mut best) = start.and_then(|point| self.snap(&point, &mut solve, &mut set)) {
-            // Near the six joints' singularities branches come close: the other solutions near
-            // the seed at the found value lead to their own branches' nearest points.
-            let mut others = [[0.0; 7]; MORE_STARTS];
-            let mut count = 0;
-            for q in set.iter() {
-                if count < MORE_STARTS
-                    && max_difference(q, &best) > 1e-9
-                    && max_difference(q, current) <= RUNNER_UP
-                {
-                    others[count] = *q;
-                    count += 1;
+        let Some((mut best, conditioning)) = start.and_then(|found| {
+            self.snap(&found.point, &mut solve, &mut set)
+                .map(|q| (q, found.conditioning))
+        }) else {
+            // Where the joint-space start fails (the Jacobian loses rank on the way, the
+            // iteration does not converge, no closed-form solution there) the numeric solver's
+            // answer is a start on the family: its branch's nearest point; only when that fails
+            // too the search over the parameter (which also names the joint that blocks).
+            if let Some(answer) = numeric() {
+                let found = self.follow(
+                    pose,
+                    current,
+                    &answer,
+                    &limits,
+                    &forward_with_jacobian,
+                    &mut solve,
+                    &mut set,
+                );
+                if let Some(found) = found {
+                    return Ok(found);
                 }
             }
-            let mut distance = squared_distance(&best, current);
-            for other in &others[..count] {
-                let point =
-                    nearest_on_family(current, other, pose, &limits, &forward_with_jacobian);
-                if let Some(found) = point.and_then(|point| self.snap(&point, &mut solve, &mut set))
-                {
-                    let d = squared_distance(&found, current);
-                    if d < distance {
-                        (distance, best) = (d, found);
-                    }
-                }
+            return FreeParameter::nearest(self, current, solve, |q: &[f64; 7]| {
+                forward_with_jacobian(q).1
+            });
+        };
+        // Near the six joints' singularities branches come close: the other solutions near
+        // the seed at the found value lead to their own branches' nearest points.
+        let mut others = [[0.0; 7]; MORE_STARTS];
+        let mut count = 0;
+        for q in set.iter() {
+            if count < MORE_STARTS
+                && max_difference(q, &best) > 1e-9
+                && max_difference(q, current) <= RUNNER_UP
+            {
+                others[count] = *q;
+                count += 1;
             }
-            return Ok(best);
         }
-        FreeParameter::nearest(self, current, solve, |q: &[f64; 7]| {
-            forward_with_jacobian(q).1
-        })
+        let mut distance = squared_distance(&best, current);
+        let mut keep = |found: Option<[f64; 7]>, best: &mut [f64; 7]| {
+            if let Some(found) = found {
+                let d = squared_distance(&found, current);
+                if d < distance {
+                    (distance, *best) = (d, found);
+                }
+            }
+        };
+        for other in &others[..count] {
+            let found = self.follow(
+                pose,
+                current,
+                other,
+                &limits,
+                &forward_with_jacobian,
+                &mut solve,
+                &mut set,
+            );
+            keep(found, &mut best);
+        }
+        // Near a singularity of the seven joints two parts of the family pass close to each
+        // other and to the seed, and the seed's projection can pick the farther: the numeric
+        // solver's answer from the seed, where nearer, leads to the other's nearest point.
+        if conditioning < NEAR_SINGULAR {
+            if let Some(answer) = numeric() {
+                if squared_distance(&answer, current) < squared_distance(&best, current) {
+                    let found = self.follow(
+                        pose,
+                        current,
+                        &answer,
+                        &limits,
+                        &forward_with_jacobian,
+                        &mut solve,
+                        &mut set,
+                    );
+                    keep(found, &mut best);
+                }
+            }
+        }
+        Ok(best)
+    }
+
+    /// The closed-form solution at the nearest point to `current` of the branch through `from`
+    /// ([`nearest_on_family`] from `from`, else `from` itself; then [`snap`](Self::snap)).
+    #[allow(clippy::too_many_arguments)]
+    fn follow<const C: usize>(
+        &self,
+        pose: &Isometry3<f64>,
+        current: &[f64; 7],
+        from: &[f64; 7],
+        limits: &[Option<Limits>; 7],
+        forward_with_jacobian: &impl Fn(&[f64; 7]) -> (Isometry3<f64>, SMatrix<f64, 6, 7>),
+        solve: &mut impl FnMut(f64, &mut Solutions<7, C>) -> Result<(), IkError>,
+        set: &mut Solutions<7, C>,
+    ) -> Option<[f64; 7]> {
+        let point = nearest_on_family(current, from, pose, limits, forward_with_jacobian)
+            .map_or(*from, |found| found.point);
+        let found = self.snap(&point, solve, set)?;
+        // Near the singularities these starts lead to, a closed-form solution can reproduce the
+        // pose only to its verification's looser tolerance: such a one is not taken.
+        let error = pose_error(pose, &forward_with_jacobian(&found).0);
+        let exact = |v: f64, w: f64, x: f64| (v * v + w * w + x * x).sqrt() <= EXACT_POSE;
+        (exact(error[0], error[1], error[2]) && exact(error[3], error[4], error[5]))
+            .then_some(found)
     }
 
     /// The limits of the seven joints, in the description's order.
