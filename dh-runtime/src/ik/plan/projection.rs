@@ -195,8 +195,8 @@ impl Elimination {
                     pivot = i;
                 }
             }
-            // `!(x >= p)` also refuses NaN.
-            if !(m[pivot][k].abs() >= RANK_PIVOT) {
+            let largest = m[pivot][k].abs();
+            if largest.is_nan() || largest < RANK_PIVOT {
                 return None;
             }
             m.swap(k, pivot);
@@ -278,7 +278,7 @@ impl Elimination {
             if round < 2 {
                 b = Vector6::from(self.transposed_solve(&v));
                 let length = b.norm();
-                if !(length > 0.0) {
+                if length.is_nan() || length <= 0.0 {
                     break;
                 }
                 b /= length;
