@@ -1,6 +1,7 @@
 //! The generated closed-form solver allocates nothing: every solution set, the nearest solution,
 //! the wrist centre and the unreachable and outside-limits errors, and the position-only solver
-//! with the wrist held. A counting global allocator sees
+//! with the wrist held; the 7-joint arms' `inverse_nearest` over the family (with its numeric start
+//! near a singularity and its fallbacks). A counting global allocator sees
 //! every allocation of this test binary, which therefore holds a single test.
 
 mod counting_allocator;
@@ -8,7 +9,7 @@ mod counting_allocator;
 use counting_allocator::allocations_during;
 use dh_runtime::nalgebra::{Isometry3, Point3};
 use dh_runtime::{ForwardKinematics, IkError, InverseKinematics, InversePositionKinematics};
-use robots::Kr210;
+use robots::{Iiwa14, Kr210, Panda};
 
 #[test]
 fn closed_form_solver_does_not_allocate() {
@@ -37,6 +38,28 @@ fn closed_form_solver_does_not_allocate() {
         }
     });
     assert_eq!(allocations, 0, "allocations in the closed-form solver");
+
+    // The 7-joint arms: a seed near the stretched elbow (the numeric solver's answer is a further
+    // start there), an ordinary one, and an unreachable pose (every fallback, then the error).
+    let arm = [0.3, 0.5, -0.2, -1.2, 0.4, 1.1, 0.2];
+    let stretched = [0.3, 0.5, -0.2, 0.004, 0.4, 1.1, 0.2];
+    let far = Isometry3::translation(5.0, 0.0, 1.0);
+    let mut answers = 0;
+    let allocations = allocations_during(|| {
+        for q in [arm, stretched] {
+            let seed = q.map(|v| v + 0.03);
+            let mut near_elbow = seed;
+            near_elbow[3] = -0.01;
+            for seed in [seed, near_elbow] {
+                answers += usize::from(Iiwa14.inverse_nearest(&Iiwa14.forward(&q), &seed).is_ok());
+                answers += usize::from(Panda.inverse_nearest(&Panda.forward(&q), &seed).is_ok());
+            }
+        }
+        let _ = std::hint::black_box(Iiwa14.inverse_nearest(&far, &arm));
+        let _ = std::hint::black_box(Panda.inverse_nearest(&far, &arm));
+    });
+    assert_eq!(allocations, 0, "allocations in the 7-joint inverse_nearest");
+    assert!(answers >= 6, "{answers} of 8 answered");
     assert!(counts[0] > 0 && counts[1] > 0, "{counts:?}");
     assert!(
         matches!(errors[2], Some(IkError::Unreachable { .. })),
