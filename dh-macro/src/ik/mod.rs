@@ -13,6 +13,7 @@ mod closed;
 mod numeric;
 mod plan_literal;
 mod redundant;
+mod seven;
 
 use dh_runtime::ik::plan::{most_solutions, ArmAngle, NotClosedForm, Plan, Redundant};
 use dh_runtime::{Description, Free, IkMode};

@@ -8,7 +8,7 @@ use dh_runtime::Description;
 use proc_macro2::TokenStream;
 use quote::quote;
 
-use super::plan_literal;
+use super::{plan_literal, seven};
 
 /// The closed-form IK items for `ident`, a 7-joint arm whose plan is `redundant` and whose bound
 /// on the solutions of one pose at one parameter value is `most`.
@@ -20,11 +20,14 @@ pub fn emit(
     sin_cos_forward: bool,
 ) -> TokenStream {
     let literal = plan_literal::redundant(redundant);
-    let verify = if sin_cos_forward {
-        quote!(|sin_cos: &[(f64, f64); 7], _q: &[f64; 7]| Self::forward_parts_sin_cos(sin_cos))
-    } else {
-        quote!(|_sin_cos: &[(f64, f64); 7], q: &[f64; 7]| Self::forward_parts(q))
-    };
+    let solver_at = seven::solver_at(
+        ident,
+        &quote!(::dh_runtime::__private::Redundant),
+        sin_cos_forward,
+        "The closed-form solver with the free parameter at `free`, specialised to this arm: every \
+         solution (or one per branch) within the limits into `solutions` (which must be empty); \
+         `seed` supplies the joints kept at singularities.",
+    );
     let index = redundant.held_index();
     let joint_name = &description.joints[index].name;
     let end = match redundant.held {
@@ -57,6 +60,7 @@ pub fn emit(
         redundant.reference
     );
     let most_literal = proc_macro2::Literal::usize_unsuffixed(most);
+    let at_reference = seven::at_reference(most, &quote!(Self::IK_PLAN.reference), &doc_inverse);
     quote! {
         impl #ident {
             #[doc = #doc_plan]
@@ -68,66 +72,11 @@ pub fn emit(
             #[doc = #doc_most]
             pub const MOST_SOLUTIONS: usize = #most_literal;
 
-            /// The closed-form solver with the free parameter at `free`, specialised to this arm:
-            /// every solution (or one per branch) within the limits into `solutions` (which must
-            /// be empty); `seed` supplies the joints kept at singularities.
-            #[inline(always)]
-            fn inverse_at_into<const C: usize>(
-                pose: &::dh_runtime::nalgebra::Isometry3<f64>,
-                free: f64,
-                seed: &[f64; 7],
-                mode: ::dh_runtime::__private::Mode,
-                solutions: &mut ::dh_runtime::Solutions<7, C>,
-            ) -> ::core::result::Result<(), ::dh_runtime::IkError> {
-                // A `const`, not a `static` (see the six-joint solver): only a constant's value
-                // is visible in the caller's crate, where the interpreter is inlined.
-                const PLAN: ::dh_runtime::__private::Redundant = #ident::IK_PLAN;
-                PLAN.solve_at_into(
-                    pose,
-                    free,
-                    seed,
-                    mode,
-                    solutions,
-                    #verify,
-                    |joint| ::dh_runtime::__private::Cow::Borrowed(Self::JOINT_NAMES[joint]),
-                )
-            }
-
-            /// [`inverse_at_into`](Self::inverse_at_into) into a new set, built in place inside
-            /// the result so that it is never copied on return.
-            #[inline(always)]
-            fn inverse_at_set<const C: usize>(
-                pose: &::dh_runtime::nalgebra::Isometry3<f64>,
-                free: f64,
-                mode: ::dh_runtime::__private::Mode,
-            ) -> ::core::result::Result<::dh_runtime::Solutions<7, C>, ::dh_runtime::IkError> {
-                ::dh_runtime::__private::filled_in_place(|solutions| Self::inverse_at_into(pose, free, &[0.0; 7], mode, solutions))
-            }
+            #solver_at
         }
 
         impl ::dh_runtime::InverseKinematics<7> for #ident {
-            type Solutions = ::dh_runtime::Solutions<7, #most_literal>;
-            // One solution per branch at one parameter value: at most 8.
-            type Branches = ::dh_runtime::Solutions<7, { ::dh_runtime::__private::BRANCHES }>;
-
-            #[doc = #doc_inverse]
-            #[inline]
-            fn inverse(
-                &self,
-                pose: &::dh_runtime::nalgebra::Isometry3<f64>,
-            ) -> ::core::result::Result<Self::Solutions, ::dh_runtime::IkError> {
-                Self::inverse_at_set(pose, Self::IK_PLAN.reference, ::dh_runtime::__private::Mode::Every)
-            }
-
-            /// One solution per configuration branch with the free parameter at its reference
-            /// value, each joint the 2π-equivalent nearest 0 within its limits.
-            #[inline]
-            fn inverse_branches(
-                &self,
-                pose: &::dh_runtime::nalgebra::Isometry3<f64>,
-            ) -> ::core::result::Result<Self::Branches, ::dh_runtime::IkError> {
-                Self::inverse_at_set(pose, Self::IK_PLAN.reference, ::dh_runtime::__private::Mode::Branches)
-            }
+            #at_reference
 
             /// The solution closest to `current` over the whole family (every joint weighted 1):
             /// the family's point nearest `current` found in joint space with the generated
