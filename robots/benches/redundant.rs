@@ -15,7 +15,6 @@ use std::hint::black_box;
 use std::time::Duration;
 
 use criterion::{criterion_group, criterion_main, Criterion, Throughput};
-use dh_runtime::nalgebra::Isometry3;
 use dh_runtime::numeric_ik::{inverse_nearest_generated, NumericIkOptions};
 use dh_runtime::rng::SplitMix64;
 use dh_runtime::{Description, ForwardKinematics, Jacobian, RedundantInverseKinematics};
@@ -24,37 +23,9 @@ use rs_opw_kinematics::kinematic_traits::Kinematics;
 
 #[allow(dead_code)]
 mod peers;
+mod redundant_cases;
 
-/// How many poses each iteration cycles through.
-const POSES: usize = 64;
-
-/// Largest seed perturbation per joint for the seeded solvers, radians.
-const SEED_OFFSET: f64 = 0.05;
-
-/// One case: the source joints, a seed near them and the pose they reach.
-struct Case {
-    source: [f64; 7],
-    seed: [f64; 7],
-    pose: Isometry3<f64>,
-}
-
-fn cases<K: ForwardKinematics<7>>(robot: &K, description: &Description) -> Vec<Case> {
-    let mut rng = SplitMix64::new(0x7_45E5);
-    (0..POSES)
-        .map(|_| {
-            let source: [f64; 7] = std::array::from_fn(|j| {
-                let (lower, upper) = description.joints[j].sample_range();
-                rng.uniform(lower, upper)
-            });
-            let seed = source.map(|v| v + rng.uniform(-SEED_OFFSET, SEED_OFFSET));
-            Case {
-                source,
-                seed,
-                pose: robot.forward(&source),
-            }
-        })
-        .collect()
-}
+use redundant_cases::{cases, POSES};
 
 fn arm<K>(c: &mut Criterion, name: &str, robot: &K, description: &Description)
 where

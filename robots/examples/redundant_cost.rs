@@ -10,39 +10,15 @@
 use std::hint::black_box;
 
 use dh_runtime::ik::plan::{nearest_on_family, FreeParameter, Redundant};
-use dh_runtime::nalgebra::Isometry3;
 use dh_runtime::numeric_ik::{inverse_nearest_generated, NumericIkOptions};
 use dh_runtime::rng::SplitMix64;
-use dh_runtime::{Description, ForwardKinematics, Jacobian, RedundantInverseKinematics, Solutions};
+use dh_runtime::{Description, Jacobian, RedundantInverseKinematics, Solutions};
 use robots::{Iiwa14, Panda};
 
-/// As `benches/redundant.rs`.
-const POSES: usize = 64;
-const SEED_OFFSET: f64 = 0.05;
+#[path = "../benches/redundant_cases/mod.rs"]
+mod redundant_cases;
 
-struct Case {
-    source: [f64; 7],
-    seed: [f64; 7],
-    pose: Isometry3<f64>,
-}
-
-fn cases<K: ForwardKinematics<7>>(robot: &K, description: &Description) -> Vec<Case> {
-    let mut rng = SplitMix64::new(0x7_45E5);
-    (0..POSES)
-        .map(|_| {
-            let source: [f64; 7] = std::array::from_fn(|j| {
-                let (lower, upper) = description.joints[j].sample_range();
-                rng.uniform(lower, upper)
-            });
-            let seed = source.map(|v| v + rng.uniform(-SEED_OFFSET, SEED_OFFSET));
-            Case {
-                source,
-                seed,
-                pose: robot.forward(&source),
-            }
-        })
-        .collect()
-}
+use redundant_cases::{cases, Case};
 
 #[inline(never)]
 fn run<K>(robot: &K, description: &Description, cases: &[Case], what: &str, rounds: usize)

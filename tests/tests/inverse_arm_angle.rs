@@ -4,7 +4,7 @@
 //! the arm angle gives a continuous family, and the stretched arm (the arm angle's singularity)
 //! gives exact answers, never NaN.
 
-use dh_runtime::nalgebra::{Isometry3, Matrix6, SMatrix, Vector3};
+use dh_runtime::nalgebra::{Isometry3, SMatrix, Vector3};
 use dh_runtime::numeric_ik::{inverse_nearest_generated, NumericIkOptions};
 use dh_runtime::rng::SplitMix64;
 use dh_runtime::{
@@ -12,6 +12,10 @@ use dh_runtime::{
     RedundantInverseKinematics,
 };
 use robots::Iiwa14ArmAngle as Arm;
+
+mod inverse_support;
+
+use inverse_support::seven::{self, max_difference, squared_distance};
 
 /// Random joint vectors: the 100 000.
 const SAMPLES: usize = 100_000;
@@ -23,39 +27,16 @@ fn description() -> &'static Description {
 }
 
 fn random_joints(rng: &mut SplitMix64) -> [f64; 7] {
-    std::array::from_fn(|j| {
-        let (lower, upper) = description().joints[j].sample_range();
-        rng.uniform(lower, upper)
-    })
+    seven::random_joints(description(), rng)
 }
 
 fn within_limits(q: &[f64; 7]) -> bool {
-    description()
-        .joints
-        .iter()
-        .zip(q)
-        .all(|(joint, &v)| joint.limits.is_none_or(|l| l.contains(v, 1e-12)))
+    seven::within_limits(description(), q)
 }
 
 /// How far inside its limits the joint nearest a limit is (negative: outside).
 fn limit_margin(q: &[f64; 7]) -> f64 {
-    description()
-        .joints
-        .iter()
-        .zip(q)
-        .filter_map(|(joint, &v)| joint.limits.map(|l| (v - l.lower).min(l.upper - v)))
-        .fold(f64::INFINITY, f64::min)
-}
-
-fn max_difference(a: &[f64; 7], b: &[f64; 7]) -> f64 {
-    a.iter()
-        .zip(b)
-        .map(|(x, y)| (x - y).abs())
-        .fold(0.0, f64::max)
-}
-
-fn squared_distance(a: &[f64; 7], b: &[f64; 7]) -> f64 {
-    a.iter().zip(b).map(|(x, y)| (x - y) * (x - y)).sum()
+    seven::limit_margin(description(), q)
 }
 
 fn pose_error(a: &Isometry3<f64>, b: &Isometry3<f64>) -> (f64, f64) {
@@ -69,14 +50,7 @@ fn wrap(x: f64) -> f64 {
 /// The unit direction of the self-motion at `q` (the null space of the 6×7 Jacobian), by
 /// cofactors. Independent of the solver.
 fn null_direction(q: &[f64; 7]) -> SMatrix<f64, 7, 1> {
-    let jacobian = Arm.jacobian(q);
-    let mut n = SMatrix::<f64, 7, 1>::zeros();
-    for i in 0..7 {
-        let minor = Matrix6::from_fn(|r, c| jacobian[(r, if c < i { c } else { c + 1 })]);
-        let sign = if i % 2 == 0 { 1.0 } else { -1.0 };
-        n[i] = sign * minor.determinant();
-    }
-    n / n.norm()
+    seven::null_direction(&Arm.jacobian(q))
 }
 
 /// How far `q` is from the singularities of the S-R-S solution: the volumes spanned by the

@@ -13,60 +13,18 @@ use dh_runtime::{
 };
 use robots::{Iiwa14, Panda};
 
+mod inverse_support;
+
+use inverse_support::seven::{
+    limit_margin, max_difference, null_direction, random_joints, squared_distance, within_limits,
+};
+
 /// Random joint vectors per arm: the 100 000 (the file runs in about 3 s with the test
 /// profile's optimisation).
 const SAMPLES: usize = 100_000;
 
-fn random_joints(description: &Description, rng: &mut SplitMix64) -> [f64; 7] {
-    std::array::from_fn(|j| {
-        let (lower, upper) = description.joints[j].sample_range();
-        rng.uniform(lower, upper)
-    })
-}
-
-fn within_limits(description: &Description, q: &[f64; 7]) -> bool {
-    description
-        .joints
-        .iter()
-        .zip(q)
-        .all(|(joint, &v)| joint.limits.is_none_or(|l| l.contains(v, 1e-12)))
-}
-
-/// How far inside its limits the joint nearest a limit is (negative: outside).
-fn limit_margin(description: &Description, q: &[f64; 7]) -> f64 {
-    description
-        .joints
-        .iter()
-        .zip(q)
-        .filter_map(|(joint, &v)| joint.limits.map(|l| (v - l.lower).min(l.upper - v)))
-        .fold(f64::INFINITY, f64::min)
-}
-
-fn max_difference(a: &[f64; 7], b: &[f64; 7]) -> f64 {
-    a.iter()
-        .zip(b)
-        .map(|(x, y)| (x - y).abs())
-        .fold(0.0, f64::max)
-}
-
-fn squared_distance(a: &[f64; 7], b: &[f64; 7]) -> f64 {
-    a.iter().zip(b).map(|(x, y)| (x - y) * (x - y)).sum()
-}
-
 fn pose_error(a: &Isometry3<f64>, b: &Isometry3<f64>) -> (f64, f64) {
     dh_runtime::pose::pose_error(a, b)
-}
-
-/// The unit direction of the self-motion at `q` (the null space of the 6×7 Jacobian), by
-/// cofactors: nᵢ = (−1)ⁱ det(J without column i). Independent of the solver's own tangent.
-fn null_direction(jacobian: &SMatrix<f64, 6, 7>) -> SMatrix<f64, 7, 1> {
-    let mut n = SMatrix::<f64, 7, 1>::zeros();
-    for i in 0..7 {
-        let minor = Matrix6::from_fn(|r, c| jacobian[(r, if c < i { c } else { c + 1 })]);
-        let sign = if i % 2 == 0 { 1.0 } else { -1.0 };
-        n[i] = sign * minor.determinant();
-    }
-    n / n.norm()
 }
 
 /// How far a configuration is from the singularities the held-joint plan has: the six other

@@ -4,6 +4,8 @@
 
 #![allow(dead_code)]
 
+pub mod seven;
+
 use std::f64::consts::TAU;
 
 use dh_runtime::nalgebra::{Isometry3, Quaternion, UnitQuaternion};
