@@ -13,60 +13,18 @@ use dh_runtime::{
 };
 use robots::{Iiwa14, Panda};
 
+mod inverse_support;
+
+use inverse_support::seven::{
+    limit_margin, max_difference, null_direction, random_joints, squared_distance, within_limits,
+};
+
 /// Random joint vectors per arm: the issue's 100 000 (the file runs in about 3 s with the test
 /// profile's optimisation).
 const SAMPLES: usize = 100_000;
 
-fn random_joints(description: &Description, rng: &mut SplitMix64) -> [f64; 7] {
-    std::array::from_fn(|j| {
-        let (lower, upper) = description.joints[j].sample_range();
-        rng.uniform(lower, upper)
-    })
-}
-
-fn within_limits(description: &Description, q: &[f64; 7]) -> bool {
-    description
-        .joints
-        .iter()
-        .zip(q)
-        .all(|(joint, &v)| joint.limits.is_none_or(|l| l.contains(v, 1e-12)))
-}
-
-/// How far inside its limits the joint nearest a limit is (negative: outside).
-fn limit_margin(description: &Description, q: &[f64; 7]) -> f64 {
-    description
-        .joints
-        .iter()
-        .zip(q)
-        .filter_map(|(joint, &v)| joint.limits.map(|l| (v - l.lower).min(l.upper - v)))
-        .fold(f64::INFINITY, f64::min)
-}
-
-fn max_difference(a: &[f64; 7], b: &[f64; 7]) -> f64 {
-    a.iter()
-        .zip(b)
-        .map(|(x, y)| (x - y).abs())
-        .fold(0.0, f64::max)
-}
-
-fn squared_distance(a: &[f64; 7], b: &[f64; 7]) -> f64 {
-    a.iter().zip(b).map(|(x, y)| (x - y) * (x - y)).sum()
-}
-
 fn pose_error(a: &Isometry3<f64>, b: &Isometry3<f64>) -> (f64, f64) {
     dh_runtime::pose::pose_error(a, b)
-}
-
-/// The unit direction of the self-motion at `q` (the null space of the 6×7 Jacobian), by
-/// cofactors: nᵢ = (−1)ⁱ det(J without column i). Independent of the solver's own tangent.
-fn null_direction(jacobian: &SMatrix<f64, 6, 7>) -> SMatrix<f64, 7, 1> {
-    let mut n = SMatrix::<f64, 7, 1>::zeros();
-    for i in 0..7 {
-        let minor = Matrix6::from_fn(|r, c| jacobian[(r, if c < i { c } else { c + 1 })]);
-        let sign = if i % 2 == 0 { 1.0 } else { -1.0 };
-        n[i] = sign * minor.determinant();
-    }
-    n / n.norm()
 }
 
 /// How far a configuration is from the singularities the held-joint plan has: the six other
@@ -195,12 +153,13 @@ where
          closer than ours), worst position {worst_position:e} m",
         description.name
     );
-    // The search is local: where two branches come close (near singularities of the six
-    // joints) or a joint limit cuts the seed's branch, it can end on a farther branch than the
-    // numeric solver's: 118 of 99 999 seeds on the iiwa, 172 of 100 000 on the Panda (0.12 %,
-    // 0.17 %; the search over the parameter alone, before the joint-space start: about 0.5 %).
+    // Where the numeric solver still lands nearer (10 of 99 999 seeds on the iiwa, 19 of 100 000
+    // on the Panda; 118 and 172 before the numeric solver's answer became a further start near
+    // the seven joints' singularities): near a singularity that the estimate of the smallest
+    // singular value misses, or (the cases looked at) at a joint limit the family runs nearly
+    // along, where the numeric solver clamps onto the limit and lands 1e-9 to 3e-9 rad nearer.
     assert!(
-        numeric_closer * 400 <= compared && source_closer * 100 <= checked,
+        numeric_closer * 2000 <= compared && source_closer * 100 <= checked,
         "{}: the numeric solver was closer {numeric_closer} times in {compared} (first: {}), \
          the source {source_closer} times in {checked}",
         description.name,
@@ -398,4 +357,31 @@ fn iiwa14_stretched_elbow_is_exact() {
     }
     // 7 of the 2 000 before the search along the fold.
     assert_eq!(unsolved, 0, "{unsolved} of {checked} unsolved");
+}
+
+/// `path_acceleration` (the Jacobian's derivative along a direction, from its own columns, that
+/// `inverse_nearest`'s joint-space Newton uses) against central differences of the generated
+/// Jacobian, along random directions at random configurations of both arms.
+#[test]
+fn path_acceleration_is_the_jacobians_derivative() {
+    use dh_runtime::ik::plan::path_acceleration;
+    fn check<K: Jacobian<7>>(robot: &K, description: &Description, seed: u64) {
+        let mut rng = SplitMix64::new(seed);
+        for _ in 0..200 {
+            let q = random_joints(description, &mut rng);
+            let n = SMatrix::<f64, 7, 1>::from_fn(|_, _| rng.uniform(-1.0, 1.0));
+            let h = 1e-5;
+            let shifted = |s: f64| -> [f64; 7] { std::array::from_fn(|j| q[j] + s * n[j]) };
+            let difference =
+                (robot.jacobian(&shifted(h)) - robot.jacobian(&shifted(-h))) / (2.0 * h) * n;
+            let exact = path_acceleration(&robot.jacobian(&q), &n);
+            assert!(
+                (exact - difference).amax() <= 1e-7 * (1.0 + difference.amax()),
+                "{}: at {q:?} along {n:?}: {exact:?}, differences {difference:?}",
+                description.name
+            );
+        }
+    }
+    check(&Iiwa14, &Iiwa14::DESCRIPTION, 78);
+    check(&Panda, &Panda::DESCRIPTION, 79);
 }
