@@ -5,7 +5,10 @@
 //!     target/release/examples/inverse_cost ROBOT WHAT ROUNDS`
 //!
 //! with ROBOT `kr210`, `ur5`, `ur5_half_turn` or `stanford` and WHAT one of `inverse`, `branches`,
-//! `nearest`; the instructions per call are the collected total / (64 · ROUNDS).
+//! `nearest`; the instructions per call are the collected total / (64 · ROUNDS). ROBOT `rs_opw`
+//! (WHAT `inverse`) runs the yardstick of the targets, rs-opw-kinematics' KR210 `inverse`,
+//! on the KR210's poses, set up as in the bench: wall-time ratios on a shared machine swing by 2×
+//! between runs (rs-opw allocates its result), instruction counts do not.
 
 use std::hint::black_box;
 
@@ -13,6 +16,11 @@ use dh_runtime::nalgebra::Isometry3;
 use dh_runtime::rng::SplitMix64;
 use dh_runtime::{Description, ForwardKinematics, InverseKinematics};
 use robots::{Kr210, StanfordArm, Ur5};
+use rs_opw_kinematics::kinematic_traits::Kinematics;
+
+#[allow(dead_code)]
+#[path = "../benches/peers/mod.rs"]
+mod peers;
 
 /// The UR5 with every joint limited to ±180°, as in `benches/inverse.rs`.
 #[derive(dh_macro::Kinematics)]
@@ -80,6 +88,30 @@ fn measure<K: InverseKinematics<6>>(
     run(robot, &cases, what, rounds);
 }
 
+/// rs-opw's KR210 `inverse` on the KR210's cases (their flange poses), set up outside the
+/// collected `run_rs_opw`.
+fn measure_rs_opw(rounds: usize) {
+    let opw = peers::OpwPeer::kr210();
+    let poses: Vec<_> = cases(&Kr210, &Kr210::DESCRIPTION)
+        .iter()
+        .map(|case| opw.flange_pose(&case.pose))
+        .collect();
+    run_rs_opw(&opw, &poses, rounds);
+}
+
+#[inline(never)]
+fn run_rs_opw(
+    opw: &peers::OpwPeer,
+    poses: &[rs_opw_kinematics::kinematic_traits::Pose],
+    rounds: usize,
+) {
+    for _ in 0..rounds {
+        for pose in poses {
+            black_box(opw.kinematics.inverse(black_box(pose)));
+        }
+    }
+}
+
 fn main() {
     let args: Vec<String> = std::env::args().collect();
     let [_, robot, what, rounds] = &args[..] else {
@@ -91,6 +123,7 @@ fn main() {
         "ur5" => measure(&Ur5, &Ur5::DESCRIPTION, what, rounds),
         "ur5_half_turn" => measure(&Ur5HalfTurn, &Ur5HalfTurn::DESCRIPTION, what, rounds),
         "stanford" => measure(&StanfordArm, &StanfordArm::DESCRIPTION, what, rounds),
+        "rs_opw" if what == "inverse" => measure_rs_opw(rounds),
         other => panic!("unknown ROBOT `{other}`"),
     }
 }
