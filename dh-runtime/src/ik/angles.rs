@@ -41,6 +41,16 @@ pub struct JointRange {
     /// inside) for a closed range, `upper − LIMIT_TOLERANCE` for whole turns (half-open, see
     /// [`whole_turns`]).
     end: f64,
+    /// For a value in `(−π, π]` (what the solver's steps return) the whole turns to its first
+    /// equivalent are one of two: `shift` (`2π k` for the least `k` with `π + 2π k ≥ low`) or
+    /// one turn more, so [`equivalents`](Self::equivalents) needs no loop there.
+    shift: f64,
+    /// How many equivalents a value at `low` has (at most [`MAX_EQUIVALENTS`]): a value in
+    /// `[low, low + 2π)` has this many or one fewer.
+    most: usize,
+    /// `2π (most − 1)`, how far the last of `most` equivalents lies above the first (−∞ where
+    /// every value has more than the cap).
+    last: f64,
 }
 
 impl JointRange {
@@ -52,6 +62,9 @@ impl JointRange {
                 prismatic,
                 low: f64::NEG_INFINITY,
                 end: f64::INFINITY,
+                shift: 0.0,
+                most: 1,
+                last: 0.0,
             };
         };
         let end = if !prismatic && whole_turns(lower, upper) {
@@ -59,11 +72,35 @@ impl JointRange {
         } else {
             next_up(upper + LIMIT_TOLERANCE)
         };
+        let low = lower - LIMIT_TOLERANCE;
+        // By whole turns, not a division and a `ceil` (no libm in a `const fn`): a few steps
+        // for any real joint's limits.
+        let mut turns = 0.0;
+        while PI + turns * TAU < low {
+            turns += 1.0;
+        }
+        while PI + (turns - 1.0) * TAU >= low {
+            turns -= 1.0;
+        }
+        // `low < end`, so a value at `low` has at least one equivalent.
+        let mut at_low = 1;
+        while at_low <= MAX_EQUIVALENTS && low + at_low as f64 * TAU < end {
+            at_low += 1;
+        }
+        let (most, last) = if at_low > MAX_EQUIVALENTS {
+            // Every value has more than the cap: always the cap (`first + last < end` holds).
+            (MAX_EQUIVALENTS, f64::NEG_INFINITY)
+        } else {
+            (at_low, (at_low - 1) as f64 * TAU)
+        };
         JointRange {
             limits,
             prismatic,
-            low: lower - LIMIT_TOLERANCE,
+            low,
             end,
+            shift: turns * TAU,
+            most,
+            last,
         }
     }
 
@@ -80,7 +117,26 @@ impl JointRange {
             let inside = value >= self.low && value < self.end;
             return (value.clamp(lower, upper), usize::from(inside));
         }
-        // Solver angles lie in (−π, π]: step by whole turns (no division, no floor) from there.
+        if value > -PI && value <= PI {
+            // What the solver's steps return: two comparisons (see `shift`, `most`).
+            let mut first = value + self.shift;
+            if first < self.low {
+                first += TAU;
+            }
+            let count = if first + self.last < self.end {
+                self.most
+            } else {
+                self.most - 1
+            };
+            return (first, count);
+        }
+        self.stepped(value)
+    }
+
+    /// [`equivalents`](Self::equivalents) of a revolute joint with limits, for any value: by
+    /// whole turns from the value (no division, no floor).
+    #[inline]
+    fn stepped(&self, value: f64) -> (f64, usize) {
         let mut first = if value.abs() <= 4.0 * PI {
             value
         } else {
@@ -274,6 +330,49 @@ mod tests {
                 let w = wrap(base + TAU * k as f64);
                 assert!(w > -PI && w <= PI, "{w}");
                 assert!((w - base).abs() < 1e-12, "{base} {k} {w}");
+            }
+        }
+    }
+
+    /// The loop-free path for values in (−π, π] against the loop of whole turns: the same count,
+    /// the same first value up to the rounding of one addition against several.
+    #[test]
+    fn the_solver_range_path_agrees_with_stepping_by_turns() {
+        let degrees = [
+            (-180.0, 180.0),
+            (-360.0, 360.0),
+            (-350.0, 350.0),
+            (-132.0, 230.0),
+            (-45.0, 85.0),
+            (200.0, 500.0),
+            (-700.0, -300.0),
+            (-400.0, 400.0),
+            (0.0, 0.0),
+            (-1440.0, 1440.0),
+            (-3000.0, 3000.0),
+        ];
+        let mut rng = crate::rng::SplitMix64::new(11);
+        let mut ranges: std::vec::Vec<(f64, f64)> = degrees
+            .iter()
+            .map(|&(l, u): &(f64, f64)| (l.to_radians(), u.to_radians()))
+            .collect();
+        for _ in 0..200 {
+            let lower = rng.uniform(-12.0, 12.0);
+            ranges.push((lower, lower + rng.uniform(0.0, 20.0)));
+        }
+        for (lower, upper) in ranges {
+            let range = JointRange::new(Some((lower, upper)), false);
+            let mut values =
+                std::vec![PI, -PI + 1e-16, 0.0, lower, upper, wrap(lower), wrap(upper)];
+            values.extend((0..500).map(|_| rng.uniform(-PI, PI)));
+            for value in values.into_iter().filter(|v| *v > -PI && *v <= PI) {
+                let (first, count) = range.equivalents(value);
+                let (stepped_first, stepped_count) = range.stepped(value);
+                assert_eq!(count, stepped_count, "{value} in [{lower}, {upper}]");
+                assert!(
+                    (first - stepped_first).abs() <= 1e-14,
+                    "{value} in [{lower}, {upper}]: {first} against {stepped_first}"
+                );
             }
         }
     }
