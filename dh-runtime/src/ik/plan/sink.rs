@@ -271,7 +271,9 @@ where
     /// [`push`](Self::push) for a branch solved with the point pulled onto the edge of the
     /// elbow's reach ([`ELBOW_CLAMP`](super::ELBOW_CLAMP)): one that misses the pose by little is
     /// polished by Gauss–Newton steps on all joints (within [`SNAPPED_TOLERANCE`]); one that
-    /// does not reproduce the pose records nothing (the elbow recorded the reach it missed).
+    /// the steps do not bring within [`SNAPPED_TOLERANCE`] records nothing (the elbow recorded
+    /// the reach it missed): its point lies beyond the reach, by what it misses, even where that
+    /// is within the verification's tolerance.
     #[cold]
     pub fn push_clamped(&mut self, values: &[Angle; 6]) {
         self.push_with(values, true);
@@ -357,8 +359,15 @@ where
                 || angle2 > SNAPPED_TOLERANCE * SNAPPED_TOLERANCE
             {
                 // Near a singularity (√(rounding) in a joint): polished to the tighter tolerance
-                // where the steps get there, else kept as it is.
-                self.polish((position2, angle2), &mut q, &mut sin_cos, &mut ranges);
+                // where the steps get there, else kept as it is, unless the branch was clamped:
+                // then what the steps do not close is the point's excess beyond the reach, along
+                // the direction in which the Jacobian has lost rank (the other shoulder branch of
+                // a UR arm whose elbow is within 1e-8 of stretched or folded: 5e-10 to 9.6e-10 m
+                // beyond), and the branch does not exist (the elbow recorded the reach).
+                let polished = self.polish((position2, angle2), &mut q, &mut sin_cos, &mut ranges);
+                if clamped && !polished {
+                    return;
+                }
             }
         }
         let joint_ranges = self.ranges;
