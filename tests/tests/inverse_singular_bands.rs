@@ -212,7 +212,11 @@ fn ur5_with_offsets() {
         report("UR5 offsets: wrist (q5 = 0)", 0.0, d);
     }
     // The shoulder singularity: W over the lateral offset (the q1 pair of subproblem 4 merges).
-    let at = shoulder_singular(&Ur5Offsets, [0.0, -0.9, 1.1, 0.2, 0.8, 0.6]);
+    let at = shoulder_singular(
+        &Ur5Offsets,
+        &Ur5Offsets::IK_PLAN,
+        [0.0, -0.9, 1.1, 0.2, 0.8, 0.6],
+    );
     for epsilon in EPSILONS {
         for sign in [1.0, -1.0] {
             let mut q = at;
@@ -231,6 +235,49 @@ fn ur5_with_offsets() {
     }
 }
 
+/// The shoulder singularity with the wrist and the elbow near theirs (the fuzzer's
+/// `ur5_near_stretched_elbow_near_the_wrist_singularity_unreachable_*`): joint 1 carries
+/// √(rounding) of error, joints 5 and 6 that error over sin q5 (joint 6 all but free), and the
+/// stretched elbow's point comes out beyond the reach by up to some 8e-4 m; the solver must still
+/// find the pose (a clamped, polished branch). So near three singularities at once the solutions spread along
+/// the directions the pose hardly fixes: only joint 1 is compared with the source.
+#[test]
+fn ur_shoulder_wrist_and_elbow_at_once() {
+    shoulder_wrist_and_elbow(&robots::Ur5, &robots::Ur5::IK_PLAN, "UR5");
+    shoulder_wrist_and_elbow(&robots::Ur10e, &robots::Ur10e::IK_PLAN, "UR10e");
+}
+
+fn shoulder_wrist_and_elbow<K: InverseKinematics<6>>(
+    robot: &K,
+    plan: &dh_runtime::__private::Plan,
+    name: &str,
+) {
+    let what = format!("{name}: shoulder, wrist and elbow");
+    let mut worst: f64 = 0.0;
+    for (elbow, wrist) in [
+        (1e-4, 1.9e-4),
+        (1e-4, 1e-5),
+        (1e-5, 1e-3),
+        (1e-6, 1e-6),
+        (1e-8, 1e-7),
+        (1e-3, 1e-8),
+        (3e-4, 1e-4),
+    ] {
+        for sign in [1.0, -1.0] {
+            let source = [0.0, -1.69, sign * elbow, -0.02, sign * wrist, 0.0];
+            let at = shoulder_singular(robot, plan, source);
+            for epsilon in [1e-8, -1e-8, 1e-12, 0.0] {
+                let mut q = at;
+                q[0] = -0.02;
+                q[1] += epsilon;
+                let compared = [true, false, false, false, false, false];
+                worst = worst.max(check(robot, &what, q, compared, 1e-6));
+            }
+        }
+    }
+    report(&what, 0.0, worst);
+}
+
 /// Where two branches merge (elbow stretched or folded, subproblem 4 at its double root), the
 /// pose determines the merging joint to about rounding / ε, and no better than √(rounding)
 /// times the arm's lever (about 1e-7 rad for the UR5 at ε = 1e-12): the bound on how far the
@@ -241,8 +288,12 @@ fn elbow_band(epsilon: f64) -> f64 {
 
 /// `q` with joint 2 moved (joint 1 at 0) until W, where axes 5 and 6 meet, lies over the
 /// shoulder's lateral offset: `(ω1 × n) · (W − p1) = 0` (the q1 pair merges), by bisection.
-fn shoulder_singular(robot: &Ur5Offsets, mut q: [f64; 6]) -> [f64; 6] {
-    let dh_runtime::__private::Family::Parallel(plan) = Ur5Offsets::IK_PLAN.family else {
+fn shoulder_singular<K: ForwardKinematics<6>>(
+    robot: &K,
+    plan: &dh_runtime::__private::Plan,
+    mut q: [f64; 6],
+) -> [f64; 6] {
+    let dh_runtime::__private::Family::Parallel(plan) = &plan.family else {
         panic!("three parallel axes");
     };
     let in_tool = Vector3::from(plan.intersection_in_tool);
@@ -256,11 +307,12 @@ fn shoulder_singular(robot: &Ur5Offsets, mut q: [f64; 6]) -> [f64; 6] {
         let w = robot.forward(&moved) * dh_runtime::nalgebra::Point3::from(in_tool);
         cross.dot(&(w.coords - point))
     };
-    // The first sign change on a scan of joint 2's turn, then bisection.
+    // The sign change nearest joint 2's value on a scan of its turn, then bisection.
     let step = std::f64::consts::TAU / 64.0;
     let low = (0..64)
         .map(|k| -std::f64::consts::PI + step * k as f64)
-        .find(|&v| across(v).signum() != across(v + step).signum())
+        .filter(|&v| across(v).signum() != across(v + step).signum())
+        .min_by(|a, b| (a - q[1]).abs().total_cmp(&(b - q[1]).abs()))
         .expect("W crosses the plane of the shoulder's offset");
     let (mut low, mut high) = (low, low + step);
     for _ in 0..200 {

@@ -595,8 +595,14 @@ impl Parallel {
                     }
                     let mut clamped = false;
                     if n == 0 {
-                        // Out of reach by little: perhaps the rounding of joint 1 (polished).
-                        n = self.elbow.solve_clamped(&x, seed[1], &mut elbows);
+                        // Out of reach by little: perhaps the rounding of joint 1 (polished),
+                        // which a nearly free joint 6 amplifies.
+                        let clamp = if wrist.free_sign(q5).is_some() {
+                            super::NEARLY_FREE_WRIST_ELBOW_CLAMP
+                        } else {
+                            super::ELBOW_CLAMP
+                        };
+                        n = self.elbow.solve_clamped(&x, seed[1], clamp, &mut elbows);
                         clamped = n > 0;
                     }
                     let (st, ct) = spin.sin_cos;

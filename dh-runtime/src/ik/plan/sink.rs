@@ -279,7 +279,8 @@ where
         self.push_with(values, true);
     }
 
-    /// Where a branch misses the pose by `(position2, angle2)` (at most [`ELBOW_CLAMP`](super::ELBOW_CLAMP) each, say a
+    /// Where a branch misses the pose by `(position2, angle2)` (at most
+    /// [`NEARLY_FREE_WRIST_ELBOW_CLAMP`](super::NEARLY_FREE_WRIST_ELBOW_CLAMP) each, say a
     /// clamped one, see [`push_clamped`](Self::push_clamped), or one within the verification's
     /// tolerance but not [`SNAPPED_TOLERANCE`]): whether Gauss–Newton steps on all joints make it
     /// reproduce the pose within [`SNAPPED_TOLERANCE`] with every joint within its limits (then
@@ -292,7 +293,7 @@ where
         sin_cos: &mut [(f64, f64); 6],
         ranges: &mut [(f64, usize); 6],
     ) -> bool {
-        let reach = super::ELBOW_CLAMP * super::ELBOW_CLAMP;
+        let reach = super::NEARLY_FREE_WRIST_ELBOW_CLAMP * super::NEARLY_FREE_WRIST_ELBOW_CLAMP;
         if !(position2 <= reach && angle2 <= reach) {
             return false;
         }

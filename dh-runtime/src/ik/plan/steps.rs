@@ -37,9 +37,16 @@ pub const WRIST_FREE_SINE: f64 = 1e-11;
 pub const WRIST_NEARLY_FREE_SINE: f64 = 1e-3;
 /// How far (metres) beyond the elbow's reach a three-parallel-axes arm's point may come out and
 /// be pulled onto the edge of the reach, the branch then polished onto the pose by Gauss–Newton
-/// steps: near the shoulder singularity joint 1 carries √(rounding) of error, which moves the
-/// point of a stretched or folded elbow out of reach by that times the arm's length.
+/// steps (and kept only where that reproduces the pose within the snapped tolerance): near the
+/// shoulder singularity joint 1 carries √(rounding) of error (1e-8 rad), which moves the point of
+/// a stretched or folded elbow out of reach by that times the arm's length.
 pub const ELBOW_CLAMP: f64 = 1e-6;
+/// [`ELBOW_CLAMP`] where joint 6 is nearly free too ([`WRIST_NEARLY_FREE_SINE`]): joints 5 and 6
+/// carry joint 1's error divided by sin q5, and the point moves by that times the offset of axis
+/// 5 along axis 4: 2e-6 m for a UR5 with q5 1.9e-4 rad off, 8e-4 m with q5 and q3 1e-6 off
+/// (`tests/tests/inverse_singular_bands.rs`). Only unsolvable poses this near the edge pay for
+/// the polish, and what it does not bring onto the pose is dropped.
+pub const NEARLY_FREE_WRIST_ELBOW_CLAMP: f64 = 1e-3;
 /// Points farther than this (metres) from axis 1 are rejected as unreachable before any
 /// arithmetic that could overflow.
 pub const FAR_AWAY: f64 = 1e12;
@@ -289,15 +296,21 @@ impl Elbow {
 
 impl Elbow {
     /// Where the point at `x` (as for [`solve`](Self::solve)) lies beyond the elbow's reach by
-    /// at most [`ELBOW_CLAMP`]: the elbow solutions with it pulled onto the edge of the reach
+    /// at most `clamp` ([`ELBOW_CLAMP`], [`NEARLY_FREE_WRIST_ELBOW_CLAMP`]): the elbow solutions with it pulled onto the edge of the reach
     /// (one stretched or folded elbow), which the caller polishes; 0 elsewhere.
     #[cold]
-    pub fn solve_clamped(&self, x: &Vector3<f64>, seed2: f64, out: &mut [ElbowBranch; 2]) -> usize {
+    pub fn solve_clamped(
+        &self,
+        x: &Vector3<f64>,
+        seed2: f64,
+        clamp: f64,
+        out: &mut [ElbowBranch; 2],
+    ) -> usize {
         let across = perpendicular(&self.axis2, x);
         let distance = math::sqrt(across.norm_squared());
         let (near, far) = self.reach;
         let edge = if distance > far { far } else { near };
-        if !((distance - edge).abs() <= ELBOW_CLAMP && distance > 0.0) {
+        if !((distance - edge).abs() <= clamp && distance > 0.0) {
             return 0;
         }
         let pulled = x - across + across * (edge / distance);
