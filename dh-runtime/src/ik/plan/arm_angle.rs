@@ -34,9 +34,7 @@ use super::super::subproblems::{
     dot, harmonic, planar_rotation, planar_rotation_from, rotate, scale, vector, Harmonic,
 };
 use super::refine::follow_held_joints;
-use super::{
-    Mode, Verify7, LIMIT_SNAP, SNAPPED_TOLERANCE, VERIFY_ANGLE_TOLERANCE, VERIFY_POSITION_TOLERANCE,
-};
+use super::{Mode, Verify7, SNAPPED_TOLERANCE, VERIFY_ANGLE_TOLERANCE, VERIFY_POSITION_TOLERANCE};
 use crate::{arctan, math, trig, IkError, Limits, Solutions};
 
 /// The plan of an S-R-S arm's closed form with the arm angle free (see the module docs). Every
@@ -541,7 +539,13 @@ fn push<const C: usize>(
     }
 }
 
-/// Moves each joint of `q` outside its limits by at most [`LIMIT_SNAP`] onto the limit, with its
+/// How far beyond a limit the arm angle's solver moves a joint onto it: √(rounding), as the
+/// 6-joint plans' [`LIMIT_SNAP`](super::LIMIT_SNAP) was before it widened. Its followers move all
+/// seven joints, the arm angle with them, so a wider move would return solutions off the arm angle
+/// asked for.
+const ARM_ANGLE_LIMIT_SNAP: f64 = 1e-7;
+
+/// Moves each joint of `q` outside its limits by at most [`ARM_ANGLE_LIMIT_SNAP`] onto the limit, with its
 /// `(sin, cos)`, the other joints following the move (Gauss–Newton steps) where it alone misses
 /// the pose; false (`q` partly moved) if one lies farther out. The moved branch must then
 /// reproduce the pose within [`SNAPPED_TOLERANCE`] within the limits (the caller checks both):
@@ -565,7 +569,7 @@ fn snap_onto_limits(
             continue;
         }
         let (gap, nearest) = nearest_outside(q[j], lower, upper);
-        if gap > LIMIT_SNAP {
+        if gap > ARM_ANGLE_LIMIT_SNAP {
             return false;
         }
         q[j] = if nearest < lower { lower } else { upper };

@@ -17,10 +17,13 @@ pub const VERIFY_ANGLE_TOLERANCE: f64 = 1e-9;
 
 /// How far (radians, or metres for a prismatic joint) beyond a limit a solution's joint may come
 /// out and be moved onto the limit: near a singularity a joint that is exactly at its limit is
-/// computed up to √(rounding) off. The joints solved after it then follow it (a few Gauss–Newton
+/// computed up to √(rounding) off, and more where a second near-singular step divides that by a
+/// small sine (the Stanford arm's q4 at its limit with q2 1e-8 off the shoulder singularity and
+/// q5 0.006 off the wrist's came out 1e-6 beyond it; the iiwa 14's q2 and q6 at their limits with
+/// q4 1e-6 off the stretched elbow, 1e-7 to 1e-6). The joints solved after it then follow it (a few Gauss–Newton
 /// steps), and the moved solution is kept only if its forward kinematics reproduces the pose
 /// within [`SNAPPED_TOLERANCE`] with every joint within its limits.
-pub const LIMIT_SNAP: f64 = 1e-7;
+pub const LIMIT_SNAP: f64 = 1e-5;
 /// Largest position (metres) and orientation (radians) error of a solution with a joint moved onto
 /// its limit ([`LIMIT_SNAP`]): tighter than an unmoved solution's, the move being a correction.
 pub const SNAPPED_TOLERANCE: f64 = 1e-10;
