@@ -214,30 +214,7 @@ impl Spherical {
                 return;
             }
         }
-        // None fits: refine the scan's local minima of the gap, least first, until one does.
-        let mut minima: [usize; FOLD_SCAN] = core::array::from_fn(|k| k);
-        let last = FOLD_SCAN - 1;
-        let local = |k: usize| {
-            gaps[k].is_finite()
-                && gaps[k] > 0.0
-                && (k == 0 || gaps[k] <= gaps[k - 1])
-                && (k == last || gaps[k] <= gaps[k + 1])
-        };
-        minima.sort_unstable_by(|&a, &b| local(b).cmp(&local(a)).then(gaps[a].total_cmp(&gaps[b])));
-        for &best in minima.iter().take(FREE_MINIMA) {
-            if !local(best) {
-                break;
-            }
-            let (a, b) = (
-                members[best.saturating_sub(1)],
-                members[(best + 1).min(last)],
-            );
-            let found = golden_section(a, b, |member| gap_at(member, sink));
-            push_at(found, sink);
-            if !sink.out.is_empty() {
-                return;
-            }
-        }
+        refine_gap_minima(&members, &gaps, sink, gap_at, push_at);
     }
 
     /// The least limit gap (0: within the limits) over the wrist branches of `arms`, each wrist
@@ -391,29 +368,9 @@ impl Spherical {
                 }
                 continue;
             }
-            // None fits: refine the scan's local minima of the gap, least first, until one does.
-            let mut minima: [usize; FREE_SCAN + 1] = core::array::from_fn(|k| k);
-            let local = |k: usize| {
-                gaps[k].is_finite()
-                    && (k == 0 || gaps[k] <= gaps[k - 1])
-                    && (k == FREE_SCAN || gaps[k] <= gaps[k + 1])
-            };
-            minima.sort_unstable_by(|&a, &b| {
-                local(b).cmp(&local(a)).then(gaps[a].total_cmp(&gaps[b]))
-            });
-            for &best in minima.iter().take(FREE_MINIMA) {
-                if !local(best) {
-                    break;
-                }
-                let (a, b) = (
-                    values[best.saturating_sub(1)],
-                    values[(best + 1).min(FREE_SCAN)],
-                );
-                let found = golden_section(a, b, |value| gap_at(value, sink));
-                push_at(found, sink);
-                if !sink.out.is_empty() {
-                    return;
-                }
+            // (No gap is 0 here: one was pushed above.)
+            if refine_gap_minima(&values, &gaps, sink, gap_at, push_at) {
+                return;
             }
         }
     }
@@ -457,6 +414,41 @@ const FOLD_GEOMETRIC: usize = 32;
 /// 10^(−12/32): the geometric scale covers 12 decades of offsets below the largest, down to
 /// 1e-12 of [`FOLD_MEMBERS`](super::steps::FOLD_MEMBERS) ρ, about the rounding of the distance.
 const FOLD_RATIO: f64 = 0.421_696_503_428_582_2;
+
+/// Where a scan of a one-parameter family of branches (`points`, ascending, with their limit
+/// `gaps`) found no member within the limits: refines the scan's local minima of the gap (the
+/// positive ones, least first, at most [`FREE_MINIMA`]) by golden section between their
+/// neighbours, pushing each member found until one gives a solution; whether one did.
+#[cold]
+fn refine_gap_minima<'s, const N: usize, const C: usize, F: Verify>(
+    points: &[f64; N],
+    gaps: &[f64; N],
+    sink: &mut Sink<'s, C, F>,
+    gap_at: impl Fn(f64, &mut Sink<'s, C, F>) -> f64,
+    push_at: impl Fn(f64, &mut Sink<'s, C, F>),
+) -> bool {
+    let last = N - 1;
+    let local = |k: usize| {
+        gaps[k].is_finite()
+            && gaps[k] > 0.0
+            && (k == 0 || gaps[k] <= gaps[k - 1])
+            && (k == last || gaps[k] <= gaps[k + 1])
+    };
+    let mut minima: [usize; N] = core::array::from_fn(|k| k);
+    minima.sort_unstable_by(|&a, &b| local(b).cmp(&local(a)).then(gaps[a].total_cmp(&gaps[b])));
+    for &best in minima.iter().take(FREE_MINIMA) {
+        if !local(best) {
+            break;
+        }
+        let (a, b) = (points[best.saturating_sub(1)], points[(best + 1).min(last)]);
+        let found = golden_section(a, b, |point| gap_at(point, sink));
+        push_at(found, sink);
+        if !sink.out.is_empty() {
+            return true;
+        }
+    }
+    false
+}
 
 /// The point of [a, b] where `gap` is least by golden-section search ([`FREE_REFINE`] steps,
 /// stopping at a gap of 0).
