@@ -220,7 +220,7 @@ impl Elimination {
             let known: f64 = (i + 1..7).map(|j| m[j][i] * z[j]).sum();
             z[i] = -known;
         }
-        let length = z.iter().map(|v| v * v).sum::<f64>().sqrt();
+        let length = crate::math::sqrt(z.iter().map(|v| v * v).sum::<f64>());
         let mut null = [0.0; 7];
         for i in 0..7 {
             null[joints[i]] = z[i] / length;

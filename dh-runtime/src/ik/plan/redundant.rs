@@ -385,7 +385,7 @@ impl Redundant {
         // Near the singularities these starts lead to, a closed-form solution can reproduce the
         // pose only to its verification's looser tolerance: such a one is not taken.
         let error = pose_error(pose, &forward_with_jacobian(&found).0);
-        let exact = |v: f64, w: f64, x: f64| (v * v + w * w + x * x).sqrt() <= EXACT_POSE;
+        let exact = |v: f64, w: f64, x: f64| crate::math::sqrt(v * v + w * w + x * x) <= EXACT_POSE;
         (exact(error[0], error[1], error[2]) && exact(error[3], error[4], error[5]))
             .then_some(found)
     }
