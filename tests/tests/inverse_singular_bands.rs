@@ -239,8 +239,8 @@ fn ur5_with_offsets() {
 /// `ur5_near_stretched_elbow_near_the_wrist_singularity_unreachable_*`): joint 1 carries
 /// √(rounding) of error, joints 5 and 6 that error over sin q5 (joint 6 all but free), and the
 /// stretched elbow's point comes out beyond the reach by up to some 8e-4 m; the solver must still
-/// find the pose (a clamped, polished branch). So near three singularities at once the solutions spread along
-/// the directions the pose hardly fixes: only joint 1 is compared with the source.
+/// find the pose (a clamped, polished branch). Near three singularities at once the solutions
+/// spread along the directions the pose hardly fixes: only joint 1 is compared with the source.
 #[test]
 fn ur_shoulder_wrist_and_elbow_at_once() {
     shoulder_wrist_and_elbow(&robots::Ur5, &robots::Ur5::IK_PLAN, "UR5");

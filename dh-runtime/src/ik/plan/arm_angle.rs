@@ -545,8 +545,8 @@ fn push<const C: usize>(
 /// asked for.
 const ARM_ANGLE_LIMIT_SNAP: f64 = 1e-7;
 
-/// Moves each joint of `q` outside its limits by at most [`ARM_ANGLE_LIMIT_SNAP`] onto the limit, with its
-/// `(sin, cos)`, the other joints following the move (Gauss–Newton steps) where it alone misses
+/// Moves each joint of `q` outside its limits by at most [`ARM_ANGLE_LIMIT_SNAP`] onto the limit,
+/// with its `(sin, cos)`, the other joints following the move (Gauss–Newton steps) where it alone misses
 /// the pose; false (`q` partly moved) if one lies farther out. The moved branch must then
 /// reproduce the pose within [`SNAPPED_TOLERANCE`] within the limits (the caller checks both):
 /// near the stretched arm or a singular shoulder or wrist the closed form gives a joint that is

@@ -20,8 +20,8 @@ pub const VERIFY_ANGLE_TOLERANCE: f64 = 1e-9;
 /// computed up to √(rounding) off, and more where a second near-singular step divides that by a
 /// small sine (the Stanford arm's q4 at its limit with q2 1e-8 off the shoulder singularity and
 /// q5 0.006 off the wrist's came out 1e-6 beyond it; the iiwa 14's q2 and q6 at their limits with
-/// q4 1e-6 off the stretched elbow, 1e-7 to 1e-6). The joints solved after it then follow it (a few Gauss–Newton
-/// steps), and the moved solution is kept only if its forward kinematics reproduces the pose
+/// q4 1e-6 off the stretched elbow, 1e-7 to 1e-6). The joints solved after it then follow it (a
+/// few Gauss–Newton steps), and the moved solution is kept only if its forward kinematics reproduces the pose
 /// within [`SNAPPED_TOLERANCE`] with every joint within its limits.
 pub const LIMIT_SNAP: f64 = 1e-5;
 /// Largest position (metres) and orientation (radians) error of a solution with a joint moved onto
@@ -351,17 +351,13 @@ where
             let (position2, angle2) = self.miss(&q, &sin_cos);
             let within = position2 <= VERIFY_POSITION_TOLERANCE * VERIFY_POSITION_TOLERANCE
                 && angle2 <= VERIFY_ANGLE_TOLERANCE * VERIFY_ANGLE_TOLERANCE;
-            if !within {
-                if !clamped {
-                    self.failures.record_inaccurate(position2, angle2);
-                    return;
-                }
-                if !self.polish((position2, angle2), &mut q, &mut sin_cos, &mut ranges) {
-                    return;
-                }
-            } else if position2 > SNAPPED_TOLERANCE * SNAPPED_TOLERANCE
-                || angle2 > SNAPPED_TOLERANCE * SNAPPED_TOLERANCE
-            {
+            if !within && !clamped {
+                self.failures.record_inaccurate(position2, angle2);
+                return;
+            }
+            let snapped = position2 <= SNAPPED_TOLERANCE * SNAPPED_TOLERANCE
+                && angle2 <= SNAPPED_TOLERANCE * SNAPPED_TOLERANCE;
+            if !snapped {
                 // Near a singularity (√(rounding) in a joint): polished to the tighter tolerance
                 // where the steps get there, else kept as it is, unless the branch was clamped:
                 // then what the steps do not close is the point's excess beyond the reach, along

@@ -296,8 +296,9 @@ impl Elbow {
 
 impl Elbow {
     /// Where the point at `x` (as for [`solve`](Self::solve)) lies beyond the elbow's reach by
-    /// at most `clamp` ([`ELBOW_CLAMP`], [`NEARLY_FREE_WRIST_ELBOW_CLAMP`]): the elbow solutions with it pulled onto the edge of the reach
-    /// (one stretched or folded elbow), which the caller polishes; 0 elsewhere.
+    /// at most `clamp` ([`ELBOW_CLAMP`], [`NEARLY_FREE_WRIST_ELBOW_CLAMP`]): the elbow solutions
+    /// with it pulled onto the edge of the reach (one stretched or folded elbow), which the
+    /// caller polishes; 0 elsewhere.
     #[cold]
     pub fn solve_clamped(
         &self,
