@@ -359,6 +359,49 @@ fn iiwa14_stretched_elbow_is_exact() {
     assert_eq!(unsolved, 0, "{unsolved} of {checked} unsolved");
 }
 
+/// The iiwa 14 near its stretched elbow (q4 from 1e-8 to 1e-5 off it) with joints 2 and 6 both
+/// exactly at their limits: the plan's member of the family along the fold puts one of them a
+/// hair beyond its limit, and holding it on the limit makes the others follow, which pushes the
+/// other one beyond its own; both must be held (`refine::hold_on_limits`). Every such source is
+/// solved with joint 7 at its own value, each solution within the limits and reproducing the pose
+/// within the fuzz contract's 1e-10 (the class of `fuzz_regressions/inverse/
+/// iiwa14_campaign_inverse_at_joint_6_beyond_its_limit_no_solution_*`).
+#[test]
+fn iiwa14_stretched_elbow_with_joints_2_and_6_at_their_limits() {
+    let description = &Iiwa14::DESCRIPTION;
+    let limit = |j: usize| description.joints[j].limits.unwrap();
+    let offsets = [1e-8, 1e-7, 1e-6, 3e-6, 1e-5];
+    let mut rng = SplitMix64::new(2026);
+    for k in 0..2_000 {
+        let mut source = random_joints(description, &mut rng);
+        let side = |bit: usize| if k >> bit & 1 == 0 { 1.0 } else { -1.0 };
+        source[3] = side(0) * offsets[k % offsets.len()];
+        source[1] = if side(1) > 0.0 {
+            limit(1).upper
+        } else {
+            limit(1).lower
+        };
+        source[5] = if side(2) > 0.0 {
+            limit(5).upper
+        } else {
+            limit(5).lower
+        };
+        let pose = Iiwa14.forward(&source);
+        let solutions = Iiwa14
+            .inverse_at(&pose, source[6])
+            .unwrap_or_else(|e| panic!("{source:?}: {e}"));
+        assert!(!solutions.is_empty(), "{source:?}");
+        for q in solutions.iter() {
+            assert!(within_limits(description, q), "{source:?}: {q:?}");
+            let (position, angle) = pose_error(&Iiwa14.forward(q), &pose);
+            assert!(
+                position <= 1e-10 && angle <= 1e-10,
+                "{source:?}: {q:?} misses by {position:e} m, {angle:e} rad"
+            );
+        }
+    }
+}
+
 /// `path_acceleration` (the Jacobian's derivative along a direction, from its own columns, that
 /// `inverse_nearest`'s joint-space Newton uses) against central differences of the generated
 /// Jacobian, along random directions at random configurations of both arms.

@@ -33,7 +33,7 @@ use super::super::failures::Failures;
 use super::super::subproblems::{
     dot, harmonic, planar_rotation, planar_rotation_from, rotate, scale, vector, Harmonic,
 };
-use super::refine::follow_held_joints;
+use super::refine::hold_on_limits;
 use super::{Mode, Verify7, SNAPPED_TOLERANCE, VERIFY_ANGLE_TOLERANCE, VERIFY_POSITION_TOLERANCE};
 use crate::{arctan, math, trig, IkError, Limits, Solutions};
 
@@ -470,8 +470,10 @@ fn push<const C: usize>(
 ) {
     let mut q: [f64; 7] = core::array::from_fn(|j| arctan::atan2(sin_cos[j].0, sin_cos[j].1));
     let mut sin_cos = *sin_cos;
-    let mut tolerance = (VERIFY_POSITION_TOLERANCE, VERIFY_ANGLE_TOLERANCE);
     let inside = |q: &[f64; 7]| (0..7).all(|j| equivalent_range(q[j], limits[j]).1 > 0);
+    let miss =
+        |q: &[f64; 7], sin_cos: &[SinCos; 7]| miss(verify, (rotation, translation), q, sin_cos);
+    let snapped2 = SNAPPED_TOLERANCE * SNAPPED_TOLERANCE;
     if !inside(&q) {
         // A joint exactly at its limit comes out a hair beyond it near a singularity.
         let original = q;
@@ -487,20 +489,35 @@ fn push<const C: usize>(
         if !failures.record_blocked(&q, limits, &[false; 7]) {
             return;
         }
-        tolerance = (SNAPPED_TOLERANCE, SNAPPED_TOLERANCE);
+        let (position2, angle2) = miss(&q, &sin_cos);
+        if !(position2 <= snapped2 && angle2 <= snapped2) {
+            failures.record_inaccurate(position2, angle2);
+            return;
+        }
+    } else {
+        let (position2, angle2) = miss(&q, &sin_cos);
+        let within = position2 <= VERIFY_POSITION_TOLERANCE * VERIFY_POSITION_TOLERANCE
+            && angle2 <= VERIFY_ANGLE_TOLERANCE * VERIFY_ANGLE_TOLERANCE;
+        if !within {
+            failures.record_inaccurate(position2, angle2);
+            return;
+        }
+        if !(position2 <= snapped2 && angle2 <= snapped2) {
+            // Near a singularity (the shoulder's: q2 within 1e-10 of 0 missed by 1.2e-10 m):
+            // polished to the tighter tolerance where the steps get there, else kept.
+            let mut polished = q;
+            if snap_onto_limits(
+                &mut polished,
+                &mut sin_cos.clone(),
+                limits,
+                verify,
+                (rotation, translation),
+            ) {
+                q = polished;
+            }
+        }
     }
-    let sin_cos = &sin_cos;
     let ranges: [(f64, usize); 7] = core::array::from_fn(|j| equivalent_range(q[j], limits[j]));
-    let first: [f64; 7] = core::array::from_fn(|j| equivalent(ranges[j].0, 0, limits[j]));
-    // ‖R₁ − R₂‖²_F = 8 sin²(θ/2) ≈ 2θ² for the angle θ between the rotations.
-    let (found_rotation, found_translation) = verify(sin_cos, &first);
-    let angle2 = 0.5 * (found_rotation - rotation).norm_squared();
-    let position2 = (found_translation - translation).norm_squared();
-    let reproduces = position2 <= tolerance.0 * tolerance.0 && angle2 <= tolerance.1 * tolerance.1;
-    if !reproduces {
-        failures.record_inaccurate(position2, angle2);
-        return;
-    }
     match mode {
         Mode::Branches => {
             let nearest_zero: [f64; 7] = core::array::from_fn(|j| {
@@ -545,13 +562,30 @@ fn push<const C: usize>(
 /// asked for.
 const ARM_ANGLE_LIMIT_SNAP: f64 = 1e-7;
 
+/// The squared position and angle errors of the forward kinematics of `q` against the pose.
+#[inline(always)]
+fn miss(
+    verify: &impl Verify7,
+    (rotation, translation): (&Matrix3<f64>, &Vector3<f64>),
+    q: &[f64; 7],
+    sin_cos: &[SinCos; 7],
+) -> (f64, f64) {
+    let (found_rotation, found_translation) = verify(sin_cos, q);
+    // ‖R₁ − R₂‖²_F = 8 sin²(θ/2) ≈ 2θ² for the angle θ between the rotations.
+    (
+        (found_translation - translation).norm_squared(),
+        0.5 * (found_rotation - rotation).norm_squared(),
+    )
+}
+
 /// Moves each joint of `q` outside its limits by at most [`ARM_ANGLE_LIMIT_SNAP`] onto the limit,
-/// with its `(sin, cos)`, the other joints following the move (Gauss–Newton steps) where it alone misses
-/// the pose; false (`q` partly moved) if one lies farther out. The moved branch must then
-/// reproduce the pose within [`SNAPPED_TOLERANCE`] within the limits (the caller checks both):
-/// near the stretched arm or a singular shoulder or wrist the closed form gives a joint that is
-/// exactly at its limit only to the rounding of the configuration over its distance from the
-/// singularity, and the joints solved after it carry that error too.
+/// with its `(sin, cos)`, the other joints following the move (Gauss–Newton steps) where it alone
+/// misses the pose, and those they push beyond their limits in turn ([`hold_on_limits`]); true
+/// when the moved branch is within the limits and reproduces the pose within
+/// [`SNAPPED_TOLERANCE`] (false: `q` partly moved): near the stretched arm or a singular shoulder
+/// or wrist the closed form gives a joint that is exactly at its limit only to the rounding of
+/// the configuration over its distance from the singularity, and the joints solved after it
+/// carry that error too. With every joint within its limits this polishes the branch.
 #[cold]
 fn snap_onto_limits(
     q: &mut [f64; 7],
@@ -560,41 +594,26 @@ fn snap_onto_limits(
     verify: &impl Verify7,
     (rotation, translation): (&Matrix3<f64>, &Vector3<f64>),
 ) -> bool {
-    let mut moved = [false; 7];
-    for (j, &pair) in limits.iter().enumerate() {
-        let Some((lower, upper)) = pair else {
-            continue;
-        };
-        if equivalent_range(q[j], pair).1 > 0 {
-            continue;
+    let beyond = |j: usize, value: f64| {
+        let (lower, upper) = limits[j]?;
+        if equivalent_range(value, limits[j]).1 > 0 {
+            return None;
         }
-        let (gap, nearest) = nearest_outside(q[j], lower, upper);
-        if gap > ARM_ANGLE_LIMIT_SNAP {
-            return false;
-        }
-        q[j] = if nearest < lower { lower } else { upper };
-        sin_cos[j] = trig::sin_cos(q[j]);
-        moved[j] = true;
-    }
-    // A tenth of the tolerance, as the plans' sink aims (another measure of the error can
-    // differ in the last bits).
-    let aim = 0.1 * SNAPPED_TOLERANCE;
-    let (mut followed, mut followed_sin_cos) = (*q, *sin_cos);
-    let reached = follow_held_joints(
+        let (gap, nearest) = nearest_outside(value, lower, upper);
+        Some((gap, if nearest < lower { lower } else { upper }))
+    };
+    hold_on_limits(
         verify,
         rotation,
         translation,
         &[false; 7],
-        &moved,
-        aim * aim,
-        &mut followed,
-        &mut followed_sin_cos,
-    );
-    let inside = (0..7).all(|j| equivalent_range(followed[j], limits[j]).1 > 0);
-    if reached && inside {
-        (*q, *sin_cos) = (followed, followed_sin_cos);
-    }
-    true
+        ARM_ANGLE_LIMIT_SNAP,
+        beyond,
+        |q, sin_cos| miss(verify, (rotation, translation), q, sin_cos),
+        SNAPPED_TOLERANCE * SNAPPED_TOLERANCE,
+        q,
+        sin_cos,
+    )
 }
 
 #[cfg(feature = "loader")]

@@ -158,3 +158,73 @@ where
     }
     within(&e)
 }
+
+/// Moves each joint of `q` that lies beyond its limits (`beyond(j, value)`: how far, and the
+/// limit; `None` within them) by at most `window` onto the limit and holds it there, the other
+/// joints following ([`follow_held_joints`]) where the move alone misses the pose; a joint the
+/// followers push beyond its own limit is held on it in turn and the rest follow again (at the
+/// 7-joint arms' stretched elbow with joints 2 and 6 both at their limits, moving joint 2 onto
+/// its limit moves joint 6 off its own). With no joint beyond its limits this polishes `q`.
+/// True when every joint ends within its limits and `miss` (the squared position and angle
+/// errors) is within `tolerance2`, the followers aiming at a hundredth of it (so that a kept
+/// solution is not within it only by this measure of the error); false with `q` partly moved
+/// where a joint lies beyond `window` or the followers do not reproduce the pose.
+#[cold]
+#[allow(clippy::too_many_arguments)]
+pub fn hold_on_limits<F, const N: usize>(
+    verify: &F,
+    target_rotation: &Matrix3<f64>,
+    target_translation: &Vector3<f64>,
+    prismatic: &[bool; N],
+    window: f64,
+    beyond: impl Fn(usize, f64) -> Option<(f64, f64)>,
+    miss: impl Fn(&[f64; N], &[(f64, f64); N]) -> (f64, f64),
+    tolerance2: f64,
+    q: &mut [f64; N],
+    sin_cos: &mut [(f64, f64); N],
+) -> bool
+where
+    F: Fn(&[(f64, f64); N], &[f64; N]) -> (Matrix3<f64>, Vector3<f64>),
+{
+    let aim2 = 0.01 * tolerance2;
+    let mut held = [false; N];
+    // Each round but the first holds at least one more joint: N + 1 rounds hold them all.
+    for _ in 0..=N {
+        for j in 0..N {
+            let Some((gap, limit)) = beyond(j, q[j]) else {
+                continue;
+            };
+            // A held joint sits on its limit: beyond it again means the limit test disagrees.
+            if held[j] || gap > window {
+                return false;
+            }
+            held[j] = true;
+            set(prismatic, j, limit, q, sin_cos);
+        }
+        let (position2, angle2) = miss(q, sin_cos);
+        if position2 <= aim2 && angle2 <= aim2 {
+            return true;
+        }
+        let (mut followed, mut followed_sin_cos) = (*q, *sin_cos);
+        follow_held_joints(
+            verify,
+            target_rotation,
+            target_translation,
+            prismatic,
+            &held,
+            aim2,
+            &mut followed,
+            &mut followed_sin_cos,
+        );
+        let (followed2, followed_angle2) = miss(&followed, &followed_sin_cos);
+        if !(followed2 <= tolerance2 && followed_angle2 <= tolerance2) {
+            // Kept unfollowed where that alone reproduces the pose.
+            return position2 <= tolerance2 && angle2 <= tolerance2;
+        }
+        (*q, *sin_cos) = (followed, followed_sin_cos);
+        if (0..N).all(|j| beyond(j, q[j]).is_none()) {
+            return true;
+        }
+    }
+    false
+}

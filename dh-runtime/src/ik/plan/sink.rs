@@ -6,9 +6,9 @@ use nalgebra::{Matrix3, Vector3};
 
 use super::super::angles::{nearest_outside, JointRange};
 use super::super::failures::Failures;
-use super::refine::follow_held_joints;
+use super::refine::hold_on_limits;
 use super::steps::Angle;
-use crate::{trig, Solutions};
+use crate::Solutions;
 
 /// Largest position error (metres) of a solution's forward kinematics against the requested pose.
 pub const VERIFY_POSITION_TOLERANCE: f64 = 1e-9;
@@ -27,12 +27,6 @@ pub const LIMIT_SNAP: f64 = 1e-5;
 /// Largest position (metres) and orientation (radians) error of a solution with a joint moved onto
 /// its limit ([`LIMIT_SNAP`]): tighter than an unmoved solution's, the move being a correction.
 pub const SNAPPED_TOLERANCE: f64 = 1e-10;
-
-/// What the Gauss–Newton steps after a snap or of a polish aim at (metres and radians): a tenth
-/// of [`SNAPPED_TOLERANCE`], so that a solution kept is not within it only by the measure this
-/// sink takes of the error (another measure, say the quaternion angle, can differ in the last
-/// bits).
-const SNAP_AIM: f64 = 0.1 * SNAPPED_TOLERANCE;
 
 /// Which solutions of a branch are wanted.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -156,9 +150,11 @@ where
     }
 
     /// Moves each joint of `q` (description order) that lies outside its limits by at most
-    /// [`LIMIT_SNAP`] onto the limit, with its `sin_cos` and range, the other joints following
-    /// the move where it alone misses the pose; true when that leaves every joint within its
-    /// limits and the moved solution reproduces the pose ([`SNAPPED_TOLERANCE`]).
+    /// [`LIMIT_SNAP`] onto the limit, the other joints following the move where it alone misses
+    /// the pose, and those the followers push beyond theirs in turn ([`hold_on_limits`]); true
+    /// (with `sin_cos` and `ranges` updated) when that leaves every joint within its limits and
+    /// the moved solution reproduces the pose ([`SNAPPED_TOLERANCE`]); else `q` is left as the
+    /// solver found it, to be reported as the limit it is.
     #[cold]
     fn snap(
         &self,
@@ -166,69 +162,48 @@ where
         sin_cos: &mut [(f64, f64); 6],
         ranges: &mut [(f64, usize); 6],
     ) -> bool {
-        let original = *q;
-        let mut moved = [false; 6];
-        for j in 0..6 {
-            if ranges[j].1 > 0 {
-                continue;
+        let (mut moved, mut moved_sin_cos) = (*q, *sin_cos);
+        if !self.hold(&mut moved, &mut moved_sin_cos) {
+            return false;
+        }
+        (*q, *sin_cos) = (moved, moved_sin_cos);
+        *ranges = core::array::from_fn(|j| self.range(j, q[j]));
+        true
+    }
+
+    /// [`hold_on_limits`] with this sink's limits, window ([`LIMIT_SNAP`]), error measure and
+    /// tolerance ([`SNAPPED_TOLERANCE`]).
+    #[cold]
+    fn hold(&self, q: &mut [f64; 6], sin_cos: &mut [(f64, f64); 6]) -> bool {
+        let beyond = |j: usize, value: f64| {
+            if self.range(j, value).1 > 0 {
+                return None;
             }
-            moved[j] = true;
             let Some((lower, upper)) = self.pair(j) else {
-                return false;
+                return Some((f64::INFINITY, value));
             };
-            let (gap, nearest) = if self.prismatic[j] {
-                ((lower - q[j]).max(q[j] - upper), q[j])
+            Some(if self.prismatic[j] {
+                (
+                    (lower - value).max(value - upper),
+                    value.clamp(lower, upper),
+                )
             } else {
-                nearest_outside(q[j], lower, upper)
-            };
-            if gap > LIMIT_SNAP {
-                return false;
-            }
-            q[j] = if nearest < lower { lower } else { upper };
-            if !self.prismatic[j] {
-                sin_cos[j] = trig::sin_cos(q[j]);
-            }
-            ranges[j] = self.range(j, q[j]);
-            if ranges[j].1 == 0 {
-                return false;
-            }
-        }
-        let tolerance2 = SNAPPED_TOLERANCE * SNAPPED_TOLERANCE;
-        let reproduces = |q: &[f64; 6], sin_cos: &[(f64, f64); 6]| {
-            let (position2, angle2) = self.miss(q, sin_cos);
-            position2 <= tolerance2 && angle2 <= tolerance2
+                let (gap, nearest) = nearest_outside(value, lower, upper);
+                (gap, if nearest < lower { lower } else { upper })
+            })
         };
-        let aim2 = SNAP_AIM * SNAP_AIM;
-        let (position2, angle2) = self.miss(q, sin_cos);
-        if position2 <= aim2 && angle2 <= aim2 {
-            return true;
-        }
-        // The joints solved after a moved one were solved for its unmoved value: they follow it.
-        let (mut followed, mut followed_sin_cos) = (*q, *sin_cos);
-        follow_held_joints(
+        hold_on_limits(
             &self.verify,
             &self.rotation,
             &self.translation,
             self.prismatic,
-            &moved,
-            aim2,
-            &mut followed,
-            &mut followed_sin_cos,
-        );
-        if reproduces(&followed, &followed_sin_cos) {
-            let followed_ranges: [(f64, usize); 6] =
-                core::array::from_fn(|j| self.range(j, followed[j]));
-            if followed_ranges.iter().all(|&(_, count)| count > 0) {
-                (*q, *sin_cos, *ranges) = (followed, followed_sin_cos, followed_ranges);
-                return true;
-            }
-        }
-        if reproduces(q, sin_cos) {
-            return true;
-        }
-        // Then reported as the limit it is, at the value the solver found.
-        *q = original;
-        false
+            LIMIT_SNAP,
+            beyond,
+            |q, sin_cos| self.miss(q, sin_cos),
+            SNAPPED_TOLERANCE * SNAPPED_TOLERANCE,
+            q,
+            sin_cos,
+        )
     }
 
     /// How far in all (radians, or metres for a prismatic joint) the joints `values` (in the
@@ -300,27 +275,8 @@ where
         if !(position2 <= reach && angle2 <= reach) {
             return false;
         }
-        let tolerance2 = SNAPPED_TOLERANCE * SNAPPED_TOLERANCE;
-        let (mut polished, mut polished_sin_cos) = (*q, *sin_cos);
-        follow_held_joints(
-            &self.verify,
-            &self.rotation,
-            &self.translation,
-            self.prismatic,
-            &[false; 6],
-            SNAP_AIM * SNAP_AIM,
-            &mut polished,
-            &mut polished_sin_cos,
-        );
-        let (p2, a2) = self.miss(&polished, &polished_sin_cos);
-        let reproduces = p2 <= tolerance2 && a2 <= tolerance2;
-        let polished_ranges: [(f64, usize); 6] =
-            core::array::from_fn(|j| self.range(j, polished[j]));
-        if !reproduces || polished_ranges.iter().any(|&(_, count)| count == 0) {
-            return false;
-        }
-        (*q, *sin_cos, *ranges) = (polished, polished_sin_cos, polished_ranges);
-        true
+        // No joint is beyond its limits: the snap only polishes (or holds one the steps push out).
+        self.snap(q, sin_cos, ranges)
     }
 
     #[inline(always)]
