@@ -397,3 +397,35 @@ fn errors_are_typed() {
         Err(IkError::InvalidPose { .. })
     ));
 }
+
+/// At (or within 1e-12 .. 1e-9 of) the wrist's singularity (q6 = 0: axes 5 and 7 in line) or the
+/// shoulder's (q2 = 0: axes 1 and 3), only q5 ± q7 (q1 ± q3) is determined, and the solver keeps
+/// one of the two at the seed's value: the other can come out beyond its limits though the source
+/// is within them (q7 "would need 3.095" with q5 = −π/2 in the fuzz input
+/// `fuzz_regressions/inverse/iiwa14_arm_angle_campaign_wrist_singular_joint_7_beyond_its_limit`).
+/// The pair then trades within the limits: every source is solved at its own arm angle, each
+/// solution within the limits and reproducing the pose within 1e-10.
+#[test]
+fn the_singular_wrist_and_shoulder_trade_within_the_limits() {
+    let offsets = [0.0, 1e-12, 1e-11, 1e-10, 1e-9];
+    let mut rng = SplitMix64::new(1224);
+    for k in 0..4_000 {
+        let mut source = random_joints(&mut rng);
+        let joint = if k % 2 == 0 { 5 } else { 1 };
+        let sign = if k / 2 % 2 == 0 { 1.0 } else { -1.0 };
+        source[joint] = sign * offsets[k / 4 % offsets.len()];
+        let pose = Arm.forward(&source);
+        let solutions = Arm
+            .inverse_at(&pose, Arm.free_of(&source))
+            .unwrap_or_else(|e| panic!("{source:?}: {e}"));
+        assert!(!solutions.is_empty(), "{source:?}");
+        for q in solutions.iter() {
+            assert!(within_limits(q), "{source:?}: {q:?}");
+            let (position, angle) = pose_error(&Arm.forward(q), &pose);
+            assert!(
+                position <= 1e-10 && angle <= 1e-10,
+                "{source:?}: {q:?} misses by {position:e} m, {angle:e} rad"
+            );
+        }
+    }
+}

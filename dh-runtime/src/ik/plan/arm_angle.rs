@@ -25,15 +25,18 @@
 //! in line) and the wrist (axes 5 and 7 in line) leave one of their joints to the seed.
 
 use alloc::borrow::Cow;
+use core::f64::consts::PI;
 
 use nalgebra::{Isometry3, Matrix3, SMatrix, Vector3};
 
-use super::super::angles::{equivalent, equivalent_range, nearest_outside};
+use super::super::angles::{equivalent, equivalent_range, nearest_outside, trade_into};
 use super::super::failures::Failures;
 use super::super::subproblems::{
-    dot, harmonic, planar_rotation, planar_rotation_from, rotate, scale, vector, Harmonic,
+    dot, harmonic, perpendicular, planar_rotation, planar_rotation_from, rotate, scale, vector,
+    Harmonic,
 };
 use super::refine::hold_on_limits;
+use super::steps::{WRIST_FREE_SINE, WRIST_NEARLY_FREE_SINE};
 use super::{Mode, Verify7, SNAPPED_TOLERANCE, VERIFY_ANGLE_TOLERANCE, VERIFY_POSITION_TOLERANCE};
 use crate::{arctan, math, trig, IkError, Limits, Solutions};
 
@@ -314,6 +317,7 @@ impl ArmAngle {
             let v = self.upper_and_forearm(elbow);
             let shoulder = turn * self.reference(&v, &d)?;
             let axis3 = shoulder * vector(&self.axes[2]);
+            let shoulder_trade = trade_of(&self.axes[0], &axis3);
             let Ok((shoulder_count, shoulders)) = two_rotations(
                 &self.axes[0],
                 &self.axes[1],
@@ -336,6 +340,7 @@ impl ArmAngle {
                 let r1234 = r12 * rotation(&self.axes[2], third) * rotation(&self.axes[3], elbow);
                 let wrist = r1234.transpose() * arm_rotation;
                 let axis7 = wrist * vector(&self.axes[6]);
+                let wrist_trade = trade_of(&self.axes[4], &axis7);
                 let Ok((wrist_count, wrists)) = two_rotations(
                     &self.axes[4],
                     &self.axes[5],
@@ -357,6 +362,7 @@ impl ArmAngle {
                     let sin_cos = [first, second, third, elbow, fifth, sixth, seventh];
                     push(
                         &sin_cos,
+                        [shoulder_trade, wrist_trade],
                         &limits,
                         mode,
                         out,
@@ -459,8 +465,10 @@ fn no_reference() -> IkError {
 /// Pushes the branch whose joints' `(sin, cos)` are `sin_cos`: checked against the limits,
 /// verified, expanded into its 2π-equivalents (or wrapped nearest 0, by `mode`).
 #[inline(always)]
+#[allow(clippy::too_many_arguments)]
 fn push<const C: usize>(
     sin_cos: &[SinCos; 7],
+    trades: [Option<(f64, f64)>; 2],
     limits: &[Option<(f64, f64)>; 7],
     mode: Mode,
     out: &mut Solutions<7, C>,
@@ -474,6 +482,13 @@ fn push<const C: usize>(
     let miss =
         |q: &[f64; 7], sin_cos: &[SinCos; 7]| miss(verify, (rotation, translation), q, sin_cos);
     let snapped2 = SNAPPED_TOLERANCE * SNAPPED_TOLERANCE;
+    if !inside(&q) {
+        // At or near the shoulder's (wrist's) singularity joints 1 and 3 (5 and 7) trade: within
+        // the limits, if they can.
+        for ((a, b), trade) in [(0, 2), (4, 6)].into_iter().zip(trades) {
+            trade_within_limits(&mut q, &mut sin_cos, limits, (a, b), trade);
+        }
+    }
     if !inside(&q) {
         // A joint exactly at its limit comes out a hair beyond it near a singularity.
         let original = q;
@@ -561,6 +576,43 @@ fn push<const C: usize>(
 /// seven joints, the arm angle with them, so a wider move would return solutions off the arm angle
 /// asked for.
 const ARM_ANGLE_LIMIT_SNAP: f64 = 1e-7;
+
+/// Where the axis `turned` (the axis of joint 3 or 7 as the two joints before it must place it)
+/// nearly lines up with `axis` (joint 1's or 5's; [`WRIST_NEARLY_FREE_SINE`]): the sign of the
+/// trade between the two joints (see [`trade_into`]) and the sine of the angle between the axes.
+#[inline(always)]
+fn trade_of(axis: &[f64; 3], turned: &Vector3<f64>) -> Option<(f64, f64)> {
+    let sine = perpendicular(axis, turned).norm();
+    (sine < WRIST_NEARLY_FREE_SINE).then(|| (dot(axis, turned).signum(), sine))
+}
+
+/// Joints `a` and `b` of `q` that a (near) singularity lets trade (`trade`: its sign and sine):
+/// shifted along the trade by the least amount that puts both within their limits, where the
+/// shift moves the pose by at most π · [`WRIST_FREE_SINE`] (the verification that follows
+/// measures what it did move).
+#[cold]
+fn trade_within_limits(
+    q: &mut [f64; 7],
+    sin_cos: &mut [SinCos; 7],
+    limits: &[Option<(f64, f64)>; 7],
+    (a, b): (usize, usize),
+    trade: Option<(f64, f64)>,
+) {
+    let Some((sign, sine)) = trade else {
+        return;
+    };
+    let inside = |j: usize, q: &[f64; 7]| equivalent_range(q[j], limits[j]).1 > 0;
+    if inside(a, q) && inside(b, q) {
+        return;
+    }
+    let shift = trade_into(q[a], limits[a], q[b], limits[b], sign);
+    if let Some(shift) = shift.filter(|s| s.abs() * sine <= PI * WRIST_FREE_SINE) {
+        q[a] += shift;
+        q[b] -= sign * shift;
+        sin_cos[a] = trig::sin_cos(q[a]);
+        sin_cos[b] = trig::sin_cos(q[b]);
+    }
+}
 
 /// The squared position and angle errors of the forward kinematics of `q` against the pose.
 #[inline(always)]
