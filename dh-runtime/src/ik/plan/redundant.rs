@@ -20,7 +20,7 @@ use nalgebra::{Isometry3, Matrix3, Matrix6, SMatrix, Vector3, Vector6};
 
 use super::family_search::{max_difference, squared_distance};
 use super::projection::{nearest_on_family, pose_error};
-use super::{FreeParameter, Mode, Plan};
+use super::{FreeParameter, Mode, Plan, SNAPPED_TOLERANCE};
 use crate::{trig, IkError, Limits, Solutions};
 
 /// Which end of the arm is held.
@@ -282,6 +282,32 @@ impl Redundant {
             });
         }
         let limits = self.joint_limits();
+        // A solution the closed form verified only to its looser tolerance (1e-9; near the
+        // stretched elbow with a joint at its limit, 9.4e-10 m) is not an answer: every search
+        // below sees only those within SNAPPED_TOLERANCE.
+        let mut solve = |free: f64, set: &mut Solutions<7, C>| {
+            solve(free, set)?;
+            let mut worst = (0.0, 0.0);
+            set.retain(|q| {
+                let error = pose_error(pose, &forward_with_jacobian(q).0);
+                let (position, angle) = (
+                    norm3(error[0], error[1], error[2]),
+                    norm3(error[3], error[4], error[5]),
+                );
+                let keep = position <= SNAPPED_TOLERANCE && angle <= SNAPPED_TOLERANCE;
+                if !keep {
+                    worst = (position, angle);
+                }
+                keep
+            });
+            if set.is_empty() {
+                return Err(IkError::Inaccurate {
+                    position: worst.0,
+                    orientation: worst.1,
+                });
+            }
+            Ok(())
+        };
         let mut set = Solutions::<7, C>::new();
         let start = nearest_on_family(current, current, pose, &limits, &forward_with_jacobian);
         let Some((mut best, conditioning)) = start.and_then(|found| {
@@ -384,10 +410,7 @@ impl Redundant {
         let found = self.snap(&point, solve, set)?;
         // Near the singularities these starts lead to, a closed-form solution can reproduce the
         // pose only to its verification's looser tolerance: such a one is not taken.
-        let error = pose_error(pose, &forward_with_jacobian(&found).0);
-        let exact = |v: f64, w: f64, x: f64| crate::math::sqrt(v * v + w * w + x * x) <= EXACT_POSE;
-        (exact(error[0], error[1], error[2]) && exact(error[3], error[4], error[5]))
-            .then_some(found)
+        exact(pose, &forward_with_jacobian(&found).0, EXACT_POSE).then_some(found)
     }
 
     /// The limits of the seven joints, in the description's order.
@@ -418,6 +441,18 @@ impl Redundant {
         let found = set.nearest(point, &[1.0; 7])?;
         (max_difference(&found, point) <= SNAP_TOLERANCE).then_some(found)
     }
+}
+
+/// Whether `reached` reproduces `pose` within `tolerance` (metres and radians).
+fn exact(pose: &Isometry3<f64>, reached: &Isometry3<f64>, tolerance: f64) -> bool {
+    let error = pose_error(pose, reached);
+    norm3(error[0], error[1], error[2]) <= tolerance
+        && norm3(error[3], error[4], error[5]) <= tolerance
+}
+
+/// The length of (x, y, z).
+fn norm3(x: f64, y: f64, z: f64) -> f64 {
+    crate::math::sqrt(x * x + y * y + z * z)
 }
 
 impl FreeParameter for Redundant {
