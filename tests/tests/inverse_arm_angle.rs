@@ -158,9 +158,16 @@ fn round_trip_over_the_family() {
                 "{position:e} m, {angle:e} rad"
             );
             assert!(within_limits(&nearest), "{nearest:?}");
-            if let Ok(numeric) =
+            // Compared where the numeric answer is as exact as ours must be (see
+            // `inverse_redundant.rs`: an inexact one clamped onto a limit lies off the family).
+            let numeric =
                 inverse_nearest_generated(&Arm, &description().joints, &pose, &seed, &options)
-            {
+                    .ok()
+                    .filter(|numeric| {
+                        let (position, angle) = pose_error(&Arm.forward(numeric), &pose);
+                        position <= 1e-12 && angle <= 1e-12
+                    });
+            if let Some(numeric) = numeric {
                 compared += 1;
                 let (ours, theirs) = (
                     squared_distance(&nearest, &seed).sqrt(),

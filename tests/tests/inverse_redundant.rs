@@ -48,6 +48,7 @@ where
     let options = NumericIkOptions::DEFAULT;
     let (mut checked, mut compared, mut worst_position) = (0, 0, 0.0f64);
     let (mut poorly_conditioned, mut numeric_closer, mut source_closer) = (0, 0, 0);
+    let mut numeric_inexact = 0;
     let mut first_numeric_closer: Option<String> = None;
     while checked < samples {
         let source = random_joints(description, &mut rng);
@@ -128,6 +129,15 @@ where
         if let Ok(numeric) =
             inverse_nearest_generated(robot, &description.joints, &pose, &seed, &options)
         {
+            // The numeric answer is a solution to compare with where it reproduces the pose as
+            // closely as ours must (1e-12): one that misses by 1e-11 to 1e-10 (its own tolerance)
+            // with a joint clamped onto a limit lies that far off the family, and its other
+            // joints differ from the family's point there by 1e-9 to 1e-8, in either direction.
+            let (numeric_position, numeric_angle) = pose_error(&robot.forward(&numeric), &pose);
+            if numeric_position > 1e-12 || numeric_angle > 1e-12 {
+                numeric_inexact += 1;
+                continue;
+            }
             compared += 1;
             let (ours, theirs) = (
                 squared_distance(&nearest, &seed).sqrt(),
@@ -150,16 +160,17 @@ where
         "{}: {checked} configurations ({poorly_conditioned} near a singularity of the six \
          joints; there the source was closer to the seed than inverse_nearest's answer \
          {source_closer} times), {compared} compared with the numeric solver ({numeric_closer} \
-         closer than ours), worst position {worst_position:e} m",
+         closer than ours; {numeric_inexact} numeric answers off the pose by more than 1e-12 not \
+         compared), worst position {worst_position:e} m",
         description.name
     );
-    // Where the numeric solver still lands nearer (10 of 99 999 seeds on the iiwa, 19 of 100 000
-    // on the Panda; 118 and 172 before the numeric solver's answer became a further start near
-    // the seven joints' singularities): near a singularity that the estimate of the smallest
-    // singular value misses, or (the cases looked at) at a joint limit the family runs nearly
-    // along, where the numeric solver clamps onto the limit and lands 1e-9 to 3e-9 rad nearer.
+    // Where the numeric solver still lands nearer than an exact numeric answer: 0 of 99 794 seeds
+    // on the iiwa, 1 of 99 728 on the Panda (by 1e-2 rad, another part of the family near a
+    // singularity of the seven joints that the estimate of the smallest singular value misses).
+    // Counted against every numeric answer, 10 and 19: 28 of those 29 were numeric answers off
+    // the pose by 1e-11 to 1e-10 with a joint clamped onto its limit, "nearer" by 1e-9 to 4e-8.
     assert!(
-        numeric_closer * 2000 <= compared && source_closer * 100 <= checked,
+        numeric_closer * 50_000 <= compared && source_closer * 100 <= checked,
         "{}: the numeric solver was closer {numeric_closer} times in {compared} (first: {}), \
          the source {source_closer} times in {checked}",
         description.name,
