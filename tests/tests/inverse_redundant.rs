@@ -373,7 +373,7 @@ fn iiwa14_stretched_elbow_is_exact() {
 /// The iiwa 14 near its stretched elbow (q4 from 1e-8 to 1e-5 off it) with joints 2 and 6 both
 /// exactly at their limits: the plan's member of the family along the fold puts one of them a
 /// hair beyond its limit, and holding it on the limit makes the others follow, which pushes the
-/// other one beyond its own; both must be held (`refine::hold_on_limits`). Every such source is
+/// other one beyond its own; both must be held (`refine::Goal::hold_on_limits`). Every such source is
 /// solved with joint 7 at its own value, each solution within the limits and reproducing the pose
 /// within the fuzz contract's 1e-10 (the class of `fuzz_regressions/inverse/
 /// iiwa14_campaign_inverse_at_joint_6_beyond_its_limit_no_solution_*`).

@@ -35,7 +35,7 @@ use super::super::subproblems::{
     dot, harmonic, perpendicular, planar_rotation, planar_rotation_from, rotate, scale, vector,
     Harmonic,
 };
-use super::refine::hold_on_limits;
+use super::refine::Goal;
 use super::steps::{WRIST_FREE_SINE, WRIST_NEARLY_FREE_SINE};
 use super::{Mode, Verify7, SNAPPED_TOLERANCE, VERIFY_ANGLE_TOLERANCE, VERIFY_POSITION_TOLERANCE};
 use crate::{arctan, math, trig, IkError, Limits, Solutions};
@@ -632,7 +632,7 @@ fn miss(
 
 /// Moves each joint of `q` outside its limits by at most [`ARM_ANGLE_LIMIT_SNAP`] onto the limit,
 /// with its `(sin, cos)`, the other joints following the move (Gauss–Newton steps) where it alone
-/// misses the pose, and those they push beyond their limits in turn ([`hold_on_limits`]); true
+/// misses the pose, and those they push beyond their limits in turn ([`Goal::hold_on_limits`]); true
 /// when the moved branch is within the limits and reproduces the pose within
 /// [`SNAPPED_TOLERANCE`] (false: `q` partly moved): near the stretched arm or a singular shoulder
 /// or wrist the closed form gives a joint that is exactly at its limit only to the rounding of
@@ -654,11 +654,13 @@ fn snap_onto_limits(
         let (gap, nearest) = nearest_outside(value, lower, upper);
         Some((gap, if nearest < lower { lower } else { upper }))
     };
-    hold_on_limits(
+    let goal = Goal {
         verify,
         rotation,
         translation,
-        &[false; 7],
+        prismatic: &[false; 7],
+    };
+    goal.hold_on_limits(
         ARM_ANGLE_LIMIT_SNAP,
         beyond,
         |q, sin_cos| miss(verify, (rotation, translation), q, sin_cos),

@@ -21,6 +21,28 @@ const STEP: f64 = 1e-6;
 /// well-conditioned step.
 const DAMPING: f64 = 1e-14;
 
+/// What the steps aim at: the pose `(rotation, translation)` of the forward kinematics `verify`
+/// (of each joint's `(sin, cos)` and value), and which joints are prismatic (no `(sin, cos)` to
+/// move with their value).
+pub struct Goal<'a, F, const N: usize> {
+    /// Forward kinematics: rotation and translation of the joints' `(sin, cos)` and values.
+    pub verify: &'a F,
+    /// The rotation aimed at.
+    pub rotation: &'a Matrix3<f64>,
+    /// The translation aimed at.
+    pub translation: &'a Vector3<f64>,
+    /// Which joints are prismatic.
+    pub prismatic: &'a [bool; N],
+}
+
+impl<F, const N: usize> Clone for Goal<'_, F, N> {
+    fn clone(&self) -> Self {
+        *self
+    }
+}
+
+impl<F, const N: usize> Copy for Goal<'_, F, N> {}
+
 /// Joint values, their `(sin, cos)`, and the pose error there.
 type Candidate<const N: usize> = ([f64; N], [(f64, f64); N], Vector6<f64>);
 
@@ -60,171 +82,159 @@ fn set<const N: usize>(
     }
 }
 
-/// Moves the joints of `q` that `held` does not hold (with their `sin_cos`) by Gauss–Newton steps
-/// on `verify`'s forward kinematics towards the pose `(target_rotation, target_translation)`,
-/// stopping once the squared position and angle errors are both at most `tolerance2`; whether
-/// they are. The held joints keep their values; the caller checks the limits of the others and
-/// the error by its own measure. For the six joints of a plan or the seven of an arm whose arm
-/// angle is free (then seven unknowns for six errors: the least-squares step is the least move).
-#[cold]
-#[allow(clippy::too_many_arguments)]
-pub fn follow_held_joints<F, const N: usize>(
-    verify: &F,
-    target_rotation: &Matrix3<f64>,
-    target_translation: &Vector3<f64>,
-    prismatic: &[bool; N],
-    held: &[bool; N],
-    tolerance2: f64,
-    q: &mut [f64; N],
-    sin_cos: &mut [(f64, f64); N],
-) -> bool
+impl<F, const N: usize> Goal<'_, F, N>
 where
     F: Fn(&[(f64, f64); N], &[f64; N]) -> (Matrix3<f64>, Vector3<f64>),
 {
-    let within = |e: &Vector6<f64>| {
-        e.fixed_rows::<3>(0).norm_squared() <= tolerance2
-            && e.fixed_rows::<3>(3).norm_squared() <= tolerance2
-    };
-    let mut e = error(verify(sin_cos, q), target_rotation, target_translation);
-    for _ in 0..STEPS {
-        if within(&e) {
-            return true;
-        }
-        if !e.iter().all(|v| v.is_finite()) {
-            return false;
-        }
-        // The Jacobian of the error in the free joints (held columns stay zero), by central
-        // differences: exact for an error quadratic in a joint, as it is across a singularity.
-        let mut jacobian = SMatrix::<f64, 6, N>::zeros();
-        for j in (0..N).filter(|&j| !held[j]) {
-            let at = |value: f64| {
+    /// Moves the joints of `q` that `held` does not hold (with their `sin_cos`) by Gauss–Newton steps
+    /// on the goal's forward kinematics towards its pose,
+    /// stopping once the squared position and angle errors are both at most `tolerance2`; whether
+    /// they are. The held joints keep their values; the caller checks the limits of the others and
+    /// the error by its own measure. For the six joints of a plan or the seven of an arm whose arm
+    /// angle is free (then seven unknowns for six errors: the least-squares step is the least move).
+    #[cold]
+    fn follow_held_joints(
+        &self,
+        held: &[bool; N],
+        tolerance2: f64,
+        q: &mut [f64; N],
+        sin_cos: &mut [(f64, f64); N],
+    ) -> bool {
+        let Goal {
+            verify,
+            rotation: target_rotation,
+            translation: target_translation,
+            prismatic,
+        } = *self;
+        let within = |e: &Vector6<f64>| {
+            e.fixed_rows::<3>(0).norm_squared() <= tolerance2
+                && e.fixed_rows::<3>(3).norm_squared() <= tolerance2
+        };
+        let mut e = error(verify(sin_cos, q), target_rotation, target_translation);
+        for _ in 0..STEPS {
+            if within(&e) {
+                return true;
+            }
+            if !e.iter().all(|v| v.is_finite()) {
+                return false;
+            }
+            // The Jacobian of the error in the free joints (held columns stay zero), by central
+            // differences: exact for an error quadratic in a joint, as it is across a singularity.
+            let mut jacobian = SMatrix::<f64, 6, N>::zeros();
+            for j in (0..N).filter(|&j| !held[j]) {
+                let at = |value: f64| {
+                    let (mut moved, mut moved_sin_cos) = (*q, *sin_cos);
+                    set(prismatic, j, value, &mut moved, &mut moved_sin_cos);
+                    error(
+                        verify(&moved_sin_cos, &moved),
+                        target_rotation,
+                        target_translation,
+                    )
+                };
+                jacobian.set_column(j, &((at(q[j] + STEP) - at(q[j] - STEP)) / (2.0 * STEP)));
+            }
+            // e + J Δ = 0 in the least-squares sense: (JᵀJ + μI) Δ = −Jᵀe.
+            let mut normal = jacobian.transpose() * jacobian;
+            let scale = normal.diagonal().max();
+            // NaN-failing: a NaN scale stops the steps too.
+            let solvable = scale > 0.0;
+            if !solvable {
+                return false;
+            }
+            for j in 0..N {
+                normal[(j, j)] += DAMPING * scale + if held[j] { scale } else { 0.0 };
+            }
+            let Some(cholesky) = normal.cholesky() else {
+                return false;
+            };
+            let step = cholesky.solve(&(-(jacobian.transpose() * e)));
+            // The full step, or a fraction of it if that lowers the error more (a step along a
+            // direction the Jacobian nearly loses overshoots).
+            let mut best: Option<Candidate<N>> = None;
+            for fraction in [1.0, 0.5, 0.25, 0.125] {
                 let (mut moved, mut moved_sin_cos) = (*q, *sin_cos);
-                set(prismatic, j, value, &mut moved, &mut moved_sin_cos);
-                error(
+                for j in (0..N).filter(|&j| !held[j]) {
+                    set(
+                        prismatic,
+                        j,
+                        q[j] + fraction * step[j],
+                        &mut moved,
+                        &mut moved_sin_cos,
+                    );
+                }
+                let moved_error = error(
                     verify(&moved_sin_cos, &moved),
                     target_rotation,
                     target_translation,
-                )
-            };
-            jacobian.set_column(j, &((at(q[j] + STEP) - at(q[j] - STEP)) / (2.0 * STEP)));
-        }
-        // e + J Δ = 0 in the least-squares sense: (JᵀJ + μI) Δ = −Jᵀe.
-        let mut normal = jacobian.transpose() * jacobian;
-        let scale = normal.diagonal().max();
-        // NaN-failing: a NaN scale stops the steps too.
-        let solvable = scale > 0.0;
-        if !solvable {
-            return false;
-        }
-        for j in 0..N {
-            normal[(j, j)] += DAMPING * scale + if held[j] { scale } else { 0.0 };
-        }
-        let Some(cholesky) = normal.cholesky() else {
-            return false;
-        };
-        let step = cholesky.solve(&(-(jacobian.transpose() * e)));
-        // The full step, or a fraction of it if that lowers the error more (a step along a
-        // direction the Jacobian nearly loses overshoots).
-        let mut best: Option<Candidate<N>> = None;
-        for fraction in [1.0, 0.5, 0.25, 0.125] {
-            let (mut moved, mut moved_sin_cos) = (*q, *sin_cos);
-            for j in (0..N).filter(|&j| !held[j]) {
-                set(
-                    prismatic,
-                    j,
-                    q[j] + fraction * step[j],
-                    &mut moved,
-                    &mut moved_sin_cos,
                 );
+                let lower = best
+                    .as_ref()
+                    .map_or(e.norm_squared(), |(_, _, b)| b.norm_squared());
+                if moved_error.norm_squared() < lower {
+                    best = Some((moved, moved_sin_cos, moved_error));
+                } else if best.is_some() {
+                    break;
+                }
             }
-            let moved_error = error(
-                verify(&moved_sin_cos, &moved),
-                target_rotation,
-                target_translation,
-            );
-            let lower = best
-                .as_ref()
-                .map_or(e.norm_squared(), |(_, _, b)| b.norm_squared());
-            if moved_error.norm_squared() < lower {
-                best = Some((moved, moved_sin_cos, moved_error));
-            } else if best.is_some() {
-                break;
-            }
-        }
-        let Some((moved, moved_sin_cos, moved_error)) = best else {
-            return within(&e);
-        };
-        (*q, *sin_cos, e) = (moved, moved_sin_cos, moved_error);
-    }
-    within(&e)
-}
-
-/// Moves each joint of `q` that lies beyond its limits (`beyond(j, value)`: how far, and the
-/// limit; `None` within them) by at most `window` onto the limit and holds it there, the other
-/// joints following ([`follow_held_joints`]) where the move alone misses the pose; a joint the
-/// followers push beyond its own limit is held on it in turn and the rest follow again (at the
-/// 7-joint arms' stretched elbow with joints 2 and 6 both at their limits, moving joint 2 onto
-/// its limit moves joint 6 off its own). With no joint beyond its limits this polishes `q`.
-/// True when every joint ends within its limits and `miss` (the squared position and angle
-/// errors) is within `tolerance2`, the followers aiming at a hundredth of it (so that a kept
-/// solution is not within it only by this measure of the error); false with `q` partly moved
-/// where a joint lies beyond `window` or the followers do not reproduce the pose.
-#[cold]
-#[allow(clippy::too_many_arguments)]
-pub fn hold_on_limits<F, const N: usize>(
-    verify: &F,
-    target_rotation: &Matrix3<f64>,
-    target_translation: &Vector3<f64>,
-    prismatic: &[bool; N],
-    window: f64,
-    beyond: impl Fn(usize, f64) -> Option<(f64, f64)>,
-    miss: impl Fn(&[f64; N], &[(f64, f64); N]) -> (f64, f64),
-    tolerance2: f64,
-    q: &mut [f64; N],
-    sin_cos: &mut [(f64, f64); N],
-) -> bool
-where
-    F: Fn(&[(f64, f64); N], &[f64; N]) -> (Matrix3<f64>, Vector3<f64>),
-{
-    let aim2 = 0.01 * tolerance2;
-    let mut held = [false; N];
-    // Each round but the first holds at least one more joint: N + 1 rounds hold them all.
-    for _ in 0..=N {
-        for j in 0..N {
-            let Some((gap, limit)) = beyond(j, q[j]) else {
-                continue;
+            let Some((moved, moved_sin_cos, moved_error)) = best else {
+                return within(&e);
             };
-            // A held joint sits on its limit: beyond it again means the limit test disagrees.
-            if held[j] || gap > window {
-                return false;
-            }
-            held[j] = true;
-            set(prismatic, j, limit, q, sin_cos);
+            (*q, *sin_cos, e) = (moved, moved_sin_cos, moved_error);
         }
-        let (position2, angle2) = miss(q, sin_cos);
-        if position2 <= aim2 && angle2 <= aim2 {
-            return true;
-        }
-        let (mut followed, mut followed_sin_cos) = (*q, *sin_cos);
-        follow_held_joints(
-            verify,
-            target_rotation,
-            target_translation,
-            prismatic,
-            &held,
-            aim2,
-            &mut followed,
-            &mut followed_sin_cos,
-        );
-        let (followed2, followed_angle2) = miss(&followed, &followed_sin_cos);
-        if !(followed2 <= tolerance2 && followed_angle2 <= tolerance2) {
-            // Kept unfollowed where that alone reproduces the pose.
-            return position2 <= tolerance2 && angle2 <= tolerance2;
-        }
-        (*q, *sin_cos) = (followed, followed_sin_cos);
-        if (0..N).all(|j| beyond(j, q[j]).is_none()) {
-            return true;
-        }
+        within(&e)
     }
-    false
+
+    /// Moves each joint of `q` that lies beyond its limits (`beyond(j, value)`: how far, and the
+    /// limit; `None` within them) by at most `window` onto the limit and holds it there, the other
+    /// joints following ([`follow_held_joints`](Self::follow_held_joints)) where the move alone misses the pose; a joint the
+    /// followers push beyond its own limit is held on it in turn and the rest follow again (at the
+    /// 7-joint arms' stretched elbow with joints 2 and 6 both at their limits, moving joint 2 onto
+    /// its limit moves joint 6 off its own). With no joint beyond its limits this polishes `q`.
+    /// True when every joint ends within its limits and `miss` (the squared position and angle
+    /// errors) is within `tolerance2`, the followers aiming at a hundredth of it (so that a kept
+    /// solution is not within it only by this measure of the error); false with `q` partly moved
+    /// where a joint lies beyond `window` or the followers do not reproduce the pose.
+    #[cold]
+    pub fn hold_on_limits(
+        &self,
+        window: f64,
+        beyond: impl Fn(usize, f64) -> Option<(f64, f64)>,
+        miss: impl Fn(&[f64; N], &[(f64, f64); N]) -> (f64, f64),
+        tolerance2: f64,
+        q: &mut [f64; N],
+        sin_cos: &mut [(f64, f64); N],
+    ) -> bool {
+        let aim2 = 0.01 * tolerance2;
+        let mut held = [false; N];
+        // Each round but the first holds at least one more joint: N + 1 rounds hold them all.
+        for _ in 0..=N {
+            for j in 0..N {
+                let Some((gap, limit)) = beyond(j, q[j]) else {
+                    continue;
+                };
+                // A held joint sits on its limit: beyond it again means the limit test disagrees.
+                if held[j] || gap > window {
+                    return false;
+                }
+                held[j] = true;
+                set(self.prismatic, j, limit, q, sin_cos);
+            }
+            let (position2, angle2) = miss(q, sin_cos);
+            if position2 <= aim2 && angle2 <= aim2 {
+                return true;
+            }
+            let (mut followed, mut followed_sin_cos) = (*q, *sin_cos);
+            self.follow_held_joints(&held, aim2, &mut followed, &mut followed_sin_cos);
+            let (followed2, followed_angle2) = miss(&followed, &followed_sin_cos);
+            if !(followed2 <= tolerance2 && followed_angle2 <= tolerance2) {
+                // Kept unfollowed where that alone reproduces the pose.
+                return position2 <= tolerance2 && angle2 <= tolerance2;
+            }
+            (*q, *sin_cos) = (followed, followed_sin_cos);
+            if (0..N).all(|j| beyond(j, q[j]).is_none()) {
+                return true;
+            }
+        }
+        false
+    }
 }

@@ -6,7 +6,7 @@ use nalgebra::{Matrix3, Vector3};
 
 use super::super::angles::{nearest_outside, JointRange};
 use super::super::failures::Failures;
-use super::refine::hold_on_limits;
+use super::refine::Goal;
 use super::steps::Angle;
 use crate::Solutions;
 
@@ -151,7 +151,7 @@ where
 
     /// Moves each joint of `q` (description order) that lies outside its limits by at most
     /// [`LIMIT_SNAP`] onto the limit, the other joints following the move where it alone misses
-    /// the pose, and those the followers push beyond theirs in turn ([`hold_on_limits`]); true
+    /// the pose, and those the followers push beyond theirs in turn ([`Goal::hold_on_limits`]); true
     /// (with `sin_cos` and `ranges` updated) when that leaves every joint within its limits and
     /// the moved solution reproduces the pose ([`SNAPPED_TOLERANCE`]); else `q` is left as the
     /// solver found it, to be reported as the limit it is.
@@ -171,7 +171,7 @@ where
         true
     }
 
-    /// [`hold_on_limits`] with this sink's limits, window ([`LIMIT_SNAP`]), error measure and
+    /// [`Goal::hold_on_limits`] with this sink's limits, window ([`LIMIT_SNAP`]), error measure and
     /// tolerance ([`SNAPPED_TOLERANCE`]).
     #[cold]
     fn hold(&self, q: &mut [f64; 6], sin_cos: &mut [(f64, f64); 6]) -> bool {
@@ -192,11 +192,13 @@ where
                 (gap, if nearest < lower { lower } else { upper })
             })
         };
-        hold_on_limits(
-            &self.verify,
-            &self.rotation,
-            &self.translation,
-            self.prismatic,
+        let goal = Goal {
+            verify: &self.verify,
+            rotation: &self.rotation,
+            translation: &self.translation,
+            prismatic: self.prismatic,
+        };
+        goal.hold_on_limits(
             LIMIT_SNAP,
             beyond,
             |q, sin_cos| self.miss(q, sin_cos),
