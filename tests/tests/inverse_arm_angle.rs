@@ -436,3 +436,38 @@ fn the_singular_wrist_and_shoulder_trade_within_the_limits() {
         }
     }
 }
+
+/// Near the shoulder's singularity (q2 from 3e-5 to 3e-4) with the elbow near stretched (q4
+/// 1e-7 off) and joint 3 exactly at its limit: the stretched elbow's rounding, multiplied by
+/// 1 / sin q2, put joint 3 up to 1e-6 beyond its limit, past the snap's window; joints 1 and 3
+/// trade it back (the fuzz inputs `iiwa14_arm_angle_stretched_elbow_near_the_shoulder_singularity_*`).
+#[test]
+fn near_the_shoulder_singularity_joint_3_trades_onto_its_limit() {
+    let limits = description().joints[2].limits.unwrap();
+    let mut rng = SplitMix64::new(2212);
+    let seconds = [3e-5, 1e-4, 2.2e-4, 3e-4];
+    for k in 0..2_000 {
+        let mut source = random_joints(&mut rng);
+        let side = |bit: usize| if k >> bit & 1 == 0 { 1.0 } else { -1.0 };
+        source[1] = side(0) * seconds[k / 8 % seconds.len()];
+        source[2] = if side(1) > 0.0 {
+            limits.upper
+        } else {
+            limits.lower
+        };
+        source[3] = side(2) * 1e-7;
+        let pose = Arm.forward(&source);
+        let solutions = Arm
+            .inverse_at(&pose, Arm.free_of(&source))
+            .unwrap_or_else(|e| panic!("{source:?}: {e}"));
+        assert!(!solutions.is_empty(), "{source:?}");
+        for q in solutions.iter() {
+            assert!(within_limits(q), "{source:?}: {q:?}");
+            let (position, angle) = pose_error(&Arm.forward(q), &pose);
+            assert!(
+                position <= 1e-10 && angle <= 1e-10,
+                "{source:?}: {q:?} misses by {position:e} m, {angle:e} rad"
+            );
+        }
+    }
+}

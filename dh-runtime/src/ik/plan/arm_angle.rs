@@ -25,7 +25,6 @@
 //! in line) and the wrist (axes 5 and 7 in line) leave one of their joints to the seed.
 
 use alloc::borrow::Cow;
-use core::f64::consts::PI;
 
 use nalgebra::{Isometry3, Matrix3, SMatrix, Vector3};
 
@@ -36,7 +35,7 @@ use super::super::subproblems::{
     Harmonic,
 };
 use super::refine::Goal;
-use super::steps::{WRIST_FREE_SINE, WRIST_NEARLY_FREE_SINE};
+use super::steps::WRIST_NEARLY_FREE_SINE;
 use super::{Mode, Verify7, SNAPPED_TOLERANCE, VERIFY_ANGLE_TOLERANCE, VERIFY_POSITION_TOLERANCE};
 use crate::{arctan, math, trig, IkError, Limits, Solutions};
 
@@ -482,11 +481,12 @@ fn push<const C: usize>(
     let miss =
         |q: &[f64; 7], sin_cos: &[SinCos; 7]| miss(verify, (rotation, translation), q, sin_cos);
     let snapped2 = SNAPPED_TOLERANCE * SNAPPED_TOLERANCE;
+    let mut traded = false;
     if !inside(&q) {
         // At or near the shoulder's (wrist's) singularity joints 1 and 3 (5 and 7) trade: within
         // the limits, if they can.
         for ((a, b), trade) in [(0, 2), (4, 6)].into_iter().zip(trades) {
-            trade_within_limits(&mut q, &mut sin_cos, limits, (a, b), trade);
+            traded |= trade_within_limits(&mut q, &mut sin_cos, limits, (a, b), trade);
         }
     }
     if !inside(&q) {
@@ -519,7 +519,8 @@ fn push<const C: usize>(
         }
         if !(position2 <= snapped2 && angle2 <= snapped2) {
             // Near a singularity (the shoulder's: q2 within 1e-10 of 0 missed by 1.2e-10 m):
-            // polished to the tighter tolerance where the steps get there, else kept.
+            // polished to the tighter tolerance where the steps get there, else kept, unless
+            // a trade moved it there (then it is a correction, held to the snapped tolerance).
             let mut polished = q;
             if snap_onto_limits(
                 &mut polished,
@@ -529,6 +530,9 @@ fn push<const C: usize>(
                 (rotation, translation),
             ) {
                 q = polished;
+            } else if traded {
+                failures.record_inaccurate(position2, angle2);
+                return;
             }
         }
     }
@@ -588,8 +592,11 @@ fn trade_of(axis: &[f64; 3], turned: &Vector3<f64>) -> Option<(f64, f64)> {
 
 /// Joints `a` and `b` of `q` that a (near) singularity lets trade (`trade`: its sign and sine):
 /// shifted along the trade by the least amount that puts both within their limits, where the
-/// shift moves the pose by at most π · [`WRIST_FREE_SINE`] (the verification that follows
-/// measures what it did move).
+/// shift times the sine is within the verification's tolerance; whether they moved. Near the
+/// singularity the solved pair carries rounding / sine of error, and the shift that corrects it
+/// moves the pose by about that much: the branch is then polished and kept only within
+/// [`SNAPPED_TOLERANCE`] (q2 = 2.2e-4 with the elbow 1e-7 off stretched put joint 3 1e-6 beyond
+/// its limit, past the snap's window: the trade moves the pose by some 2e-10).
 #[cold]
 fn trade_within_limits(
     q: &mut [f64; 7],
@@ -597,21 +604,23 @@ fn trade_within_limits(
     limits: &[Option<(f64, f64)>; 7],
     (a, b): (usize, usize),
     trade: Option<(f64, f64)>,
-) {
+) -> bool {
     let Some((sign, sine)) = trade else {
-        return;
+        return false;
     };
     let inside = |j: usize, q: &[f64; 7]| equivalent_range(q[j], limits[j]).1 > 0;
     if inside(a, q) && inside(b, q) {
-        return;
+        return false;
     }
     let shift = trade_into(q[a], limits[a], q[b], limits[b], sign);
-    if let Some(shift) = shift.filter(|s| s.abs() * sine <= PI * WRIST_FREE_SINE) {
-        q[a] += shift;
-        q[b] -= sign * shift;
-        sin_cos[a] = trig::sin_cos(q[a]);
-        sin_cos[b] = trig::sin_cos(q[b]);
-    }
+    let Some(shift) = shift.filter(|s| s.abs() * sine <= VERIFY_POSITION_TOLERANCE) else {
+        return false;
+    };
+    q[a] += shift;
+    q[b] -= sign * shift;
+    sin_cos[a] = trig::sin_cos(q[a]);
+    sin_cos[b] = trig::sin_cos(q[b]);
+    true
 }
 
 /// The squared position and angle errors of the forward kinematics of `q` against the pose.

@@ -76,10 +76,8 @@ impl Spherical {
             let mut wrists = [arm.q; 2];
             let n = self.wrists(arm, &axis6, &reference, seed[3], sink, &mut wrists);
             // At or near the singularity joints 4 and 6 trade: within the limits, if they can.
-            self.fit_wrists(arm, &axis6, sink, &mut wrists, n);
-            for w in &wrists[..n] {
-                sink.push(&joined(arm, w));
-            }
+            let corrected = self.fit_wrists(arm, &axis6, sink, &mut wrists, n);
+            push_wrists(sink, arm, &wrists[..n], corrected);
         }
         if sink.out.is_empty() && count > 0 {
             // Joint 3 at its fold (the 7-joint arms' stretched elbow): along the family there.
@@ -103,7 +101,7 @@ impl Spherical {
     }
 
     /// [`free_within_limits`](Self::free_within_limits) for each of the `n` wrist branches with
-    /// joint 4 or 6 outside its limits.
+    /// joint 4 or 6 outside its limits; which of them the trade corrected (see there).
     #[inline(always)]
     fn fit_wrists<const C: usize, F: Verify>(
         &self,
@@ -112,17 +110,24 @@ impl Spherical {
         sink: &Sink<'_, C, F>,
         wrists: &mut [[Angle; 3]; 2],
         n: usize,
-    ) {
-        for wrist in wrists[..n].iter_mut() {
+    ) -> [bool; 2] {
+        let mut corrected = [false; 2];
+        for (wrist, corrected) in wrists[..n].iter_mut().zip(&mut corrected) {
             if !(sink.allows(3, wrist[0].value) && sink.allows(5, wrist[2].value)) {
-                self.free_within_limits(arm, axis6, sink, wrist);
+                *corrected = self.free_within_limits(arm, axis6, sink, wrist);
             }
         }
+        corrected
     }
 
     /// At or near the wrist singularity (only q4 + s·q6 determined, joint 4 kept its seed; or
     /// nearly so, see [`WRIST_NEARLY_FREE_SINE`](super::WRIST_NEARLY_FREE_SINE)), the least shift
-    /// of joints 4 and 6 along it that puts both within their limits.
+    /// of joints 4 and 6 along it that puts both within their limits. True where the shift moves
+    /// the orientation by more than π · [`WRIST_FREE_SINE`] (up to [`WRIST_TRADE_CORRECTION`]): a
+    /// correction of the rounding / sine the solved pair carries near the singularity, after
+    /// which the branch must be polished to [`SNAPPED_TOLERANCE`](super::SNAPPED_TOLERANCE)
+    /// (a Stanford arm with q2 1e-8 off the shoulder singularity and q5 2.4e-5 off the wrist's
+    /// put joint 4 5.6e-5 beyond its limit: the trade back moves the orientation by 1.3e-9).
     #[cold]
     fn free_within_limits<const C: usize, F: Verify>(
         &self,
@@ -130,20 +135,22 @@ impl Spherical {
         axis6: &Vector3<f64>,
         sink: &Sink<'_, C, F>,
         wrist: &mut [Angle; 3],
-    ) {
+    ) -> bool {
         let [q4, _, q6] = *wrist;
         if sink.allows(3, q4.value) && sink.allows(5, q6.value) {
-            return;
+            return false;
         }
         let Some((sign, sine)) = self.wrist.free_sign(&self.position.undo(arm, axis6)) else {
-            return;
+            return false;
         };
         let (limits4, limits6) = (sink.plan_limits(3), sink.plan_limits(5));
         let shift = trade_into(q4.value, limits4, q6.value, limits6, sign);
-        if let Some(shift) = shift.filter(|s| s.abs() * sine <= PI * WRIST_FREE_SINE) {
-            wrist[0] = Angle::kept(q4.value + shift);
-            wrist[2] = Angle::kept(q6.value - sign * shift);
-        }
+        let Some(shift) = shift.filter(|s| s.abs() * sine <= WRIST_TRADE_CORRECTION) else {
+            return false;
+        };
+        wrist[0] = Angle::kept(q4.value + shift);
+        wrist[2] = Angle::kept(q6.value - sign * shift);
+        shift.abs() * sine > PI * WRIST_FREE_SINE
     }
 
     /// Where joint 3 is at its fold ([`Position::solve_along_fold`]: the 7-joint arms' stretched
@@ -257,10 +264,8 @@ impl Spherical {
             }
             let mut wrists = [arm.q; 2];
             let n = self.wrists(arm, axis6, reference, seed4, sink, &mut wrists);
-            self.fit_wrists(arm, axis6, sink, &mut wrists, n);
-            for w in &wrists[..n] {
-                sink.push(&joined(arm, w));
-            }
+            let corrected = self.fit_wrists(arm, axis6, sink, &mut wrists, n);
+            push_wrists(sink, arm, &wrists[..n], corrected);
         }
     }
 
@@ -390,6 +395,29 @@ impl Spherical {
         let turned = self.position.undo(arm, reference);
         self.wrist
             .solve(&target, &turned, seed4, &mut sink.failures, out)
+    }
+}
+
+/// The most (radians) a trade of the nearly free wrist joints 4 and 6 may turn the orientation
+/// as a correction ([`Spherical::free_within_limits`]); the branch is then polished.
+const WRIST_TRADE_CORRECTION: f64 = 1e-6;
+
+/// Pushes the wrist branches `wrists` of `arm`: those a trade `corrected` as ones that must be
+/// polished to [`SNAPPED_TOLERANCE`](super::SNAPPED_TOLERANCE) or dropped
+/// ([`Sink::push_clamped`]).
+#[inline(always)]
+fn push_wrists<const C: usize, F: Verify>(
+    sink: &mut Sink<'_, C, F>,
+    arm: &ArmBranch,
+    wrists: &[[Angle; 3]],
+    corrected: [bool; 2],
+) {
+    for (w, &corrected) in wrists.iter().zip(&corrected) {
+        if corrected {
+            sink.push_clamped(&joined(arm, w));
+        } else {
+            sink.push(&joined(arm, w));
+        }
     }
 }
 

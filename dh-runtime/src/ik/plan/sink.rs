@@ -249,7 +249,8 @@ where
     }
 
     /// [`push`](Self::push) for a branch solved with the point pulled onto the edge of the
-    /// elbow's reach ([`ELBOW_CLAMP`](super::ELBOW_CLAMP)): one that misses the pose by little is
+    /// elbow's reach ([`ELBOW_CLAMP`](super::ELBOW_CLAMP)), or with nearly free wrist joints
+    /// traded into their limits by more than rounding: one that misses the pose by little is
     /// polished by Gauss–Newton steps on all joints (within [`SNAPPED_TOLERANCE`]); one that
     /// the steps do not bring within [`SNAPPED_TOLERANCE`] records nothing (the elbow recorded
     /// the reach it missed): its point lies beyond the reach, by what it misses, even where that
