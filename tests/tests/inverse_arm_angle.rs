@@ -421,19 +421,7 @@ fn the_singular_wrist_and_shoulder_trade_within_the_limits() {
         let joint = if k % 2 == 0 { 5 } else { 1 };
         let sign = if k / 2 % 2 == 0 { 1.0 } else { -1.0 };
         source[joint] = sign * offsets[k / 4 % offsets.len()];
-        let pose = Arm.forward(&source);
-        let solutions = Arm
-            .inverse_at(&pose, Arm.free_of(&source))
-            .unwrap_or_else(|e| panic!("{source:?}: {e}"));
-        assert!(!solutions.is_empty(), "{source:?}");
-        for q in solutions.iter() {
-            assert!(within_limits(q), "{source:?}: {q:?}");
-            let (position, angle) = pose_error(&Arm.forward(q), &pose);
-            assert!(
-                position <= 1e-10 && angle <= 1e-10,
-                "{source:?}: {q:?} misses by {position:e} m, {angle:e} rad"
-            );
-        }
+        seven::assert_solved_at_own_parameter(&Arm, description(), &source);
     }
 }
 
@@ -456,18 +444,6 @@ fn near_the_shoulder_singularity_joint_3_trades_onto_its_limit() {
             limits.lower
         };
         source[3] = side(2) * 1e-7;
-        let pose = Arm.forward(&source);
-        let solutions = Arm
-            .inverse_at(&pose, Arm.free_of(&source))
-            .unwrap_or_else(|e| panic!("{source:?}: {e}"));
-        assert!(!solutions.is_empty(), "{source:?}");
-        for q in solutions.iter() {
-            assert!(within_limits(q), "{source:?}: {q:?}");
-            let (position, angle) = pose_error(&Arm.forward(q), &pose);
-            assert!(
-                position <= 1e-10 && angle <= 1e-10,
-                "{source:?}: {q:?} misses by {position:e} m, {angle:e} rad"
-            );
-        }
+        seven::assert_solved_at_own_parameter(&Arm, description(), &source);
     }
 }

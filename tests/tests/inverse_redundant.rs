@@ -16,7 +16,8 @@ use robots::{Iiwa14, Panda};
 mod inverse_support;
 
 use inverse_support::seven::{
-    limit_margin, max_difference, null_direction, random_joints, squared_distance, within_limits,
+    assert_solved_at_own_parameter, limit_margin, max_difference, null_direction, random_joints,
+    squared_distance, within_limits,
 };
 
 /// Random joint vectors per arm: the 100 000 (the file runs in about 3 s with the test
@@ -397,19 +398,7 @@ fn iiwa14_stretched_elbow_with_joints_2_and_6_at_their_limits() {
         } else {
             limit(5).lower
         };
-        let pose = Iiwa14.forward(&source);
-        let solutions = Iiwa14
-            .inverse_at(&pose, source[6])
-            .unwrap_or_else(|e| panic!("{source:?}: {e}"));
-        assert!(!solutions.is_empty(), "{source:?}");
-        for q in solutions.iter() {
-            assert!(within_limits(description, q), "{source:?}: {q:?}");
-            let (position, angle) = pose_error(&Iiwa14.forward(q), &pose);
-            assert!(
-                position <= 1e-10 && angle <= 1e-10,
-                "{source:?}: {q:?} misses by {position:e} m, {angle:e} rad"
-            );
-        }
+        assert_solved_at_own_parameter(&Iiwa14, description, &source);
     }
 }
 

@@ -56,3 +56,25 @@ pub fn null_direction(jacobian: &SMatrix<f64, 6, 7>) -> SMatrix<f64, 7, 1> {
     }
     n / n.norm()
 }
+
+/// Asserts that `inverse_at` solves the pose of `source` at its own free parameter, every
+/// solution within the limits and reproducing the pose within the fuzz contract's 1e-10 (the
+/// singular-band tests of classes that fuzzing found).
+pub fn assert_solved_at_own_parameter<K>(robot: &K, description: &Description, source: &[f64; 7])
+where
+    K: dh_runtime::RedundantInverseKinematics<7>,
+{
+    let pose = robot.forward(source);
+    let solutions = robot
+        .inverse_at(&pose, robot.free_of(source))
+        .unwrap_or_else(|e| panic!("{source:?}: {e}"));
+    assert!(!solutions.is_empty(), "{source:?}");
+    for q in solutions.iter() {
+        assert!(within_limits(description, q), "{source:?}: {q:?}");
+        let (position, angle) = dh_runtime::pose::pose_error(&robot.forward(q), &pose);
+        assert!(
+            position <= 1e-10 && angle <= 1e-10,
+            "{source:?}: {q:?} misses by {position:e} m, {angle:e} rad"
+        );
+    }
+}
