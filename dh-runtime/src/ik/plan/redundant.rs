@@ -283,35 +283,14 @@ impl Redundant {
         }
         let limits = self.joint_limits();
         // A solution the closed form verified only to its looser tolerance (1e-9; near the
-        // stretched elbow with a joint at its limit, 9.4e-10 m) is not an answer: every search
-        // below sees only those within SNAPPED_TOLERANCE.
-        let mut solve = |free: f64, set: &mut Solutions<7, C>| {
-            solve(free, set)?;
-            let mut worst = (0.0, 0.0);
-            set.retain(|q| {
-                let error = pose_error(pose, &forward_with_jacobian(q).0);
-                let (position, angle) = (
-                    norm3(error[0], error[1], error[2]),
-                    norm3(error[3], error[4], error[5]),
-                );
-                let keep = position <= SNAPPED_TOLERANCE && angle <= SNAPPED_TOLERANCE;
-                if !keep {
-                    worst = (position, angle);
-                }
-                keep
-            });
-            if set.is_empty() {
-                return Err(IkError::Inaccurate {
-                    position: worst.0,
-                    orientation: worst.1,
-                });
-            }
-            Ok(())
-        };
+        // stretched elbow with a joint at its limit, 9.4e-10 m) is not an answer: the searches
+        // below take only those within SNAPPED_TOLERANCE (checked on the one picked, so that
+        // the common path runs no forward kinematics of the others).
+        let reproduces = |q: &[f64; 7]| exact(pose, &forward_with_jacobian(q).0, SNAPPED_TOLERANCE);
         let mut set = Solutions::<7, C>::new();
         let start = nearest_on_family(current, current, pose, &limits, &forward_with_jacobian);
         let Some((mut best, conditioning)) = start.and_then(|found| {
-            self.snap(&found.point, &mut solve, &mut set)
+            self.snap(&found.point, &mut solve, &reproduces, &mut set)
                 .map(|q| (q, found.conditioning))
         }) else {
             // Where the joint-space start fails (the Jacobian loses rank on the way, the
@@ -332,7 +311,30 @@ impl Redundant {
                     return Ok(found);
                 }
             }
-            return FreeParameter::nearest(self, current, solve, |q: &[f64; 7]| {
+            // The search picks among every solution it is given: only the exact ones (a cold
+            // path: 0.25 % of seeds).
+            let exact_solve = |free: f64, set: &mut Solutions<7, C>| {
+                solve(free, set)?;
+                let mut dropped = None;
+                set.retain(|q| {
+                    let keep = reproduces(q);
+                    if !keep {
+                        dropped = Some(*q);
+                    }
+                    keep
+                });
+                match dropped {
+                    Some(q) if set.is_empty() => {
+                        let error = pose_error(pose, &forward_with_jacobian(&q).0);
+                        Err(IkError::Inaccurate {
+                            position: norm3(error[0], error[1], error[2]),
+                            orientation: norm3(error[3], error[4], error[5]),
+                        })
+                    }
+                    _ => Ok(()),
+                }
+            };
+            return FreeParameter::nearest(self, current, exact_solve, |q: &[f64; 7]| {
                 forward_with_jacobian(q).1
             });
         };
@@ -407,7 +409,8 @@ impl Redundant {
     ) -> Option<[f64; 7]> {
         let point = nearest_on_family(current, from, pose, limits, forward_with_jacobian)
             .map_or(*from, |found| found.point);
-        let found = self.snap(&point, solve, set)?;
+        let reproduces = |q: &[f64; 7]| exact(pose, &forward_with_jacobian(q).0, SNAPPED_TOLERANCE);
+        let found = self.snap(&point, solve, &reproduces, set)?;
         // Near the singularities these starts lead to, a closed-form solution can reproduce the
         // pose only to its verification's looser tolerance: such a one is not taken.
         exact(pose, &forward_with_jacobian(&found).0, EXACT_POSE).then_some(found)
@@ -423,12 +426,14 @@ impl Redundant {
     }
 
     /// The closed-form solution nearest `point` (a configuration on the family, up to rounding)
-    /// at its held-joint value, if one is within [`SNAP_TOLERANCE`] of it;
-    /// `set` holds every solution at that value afterwards.
+    /// at its held-joint value among those that `reproduces` the pose, if one is within
+    /// [`SNAP_TOLERANCE`] of it; `set` holds the solutions at that value afterwards (those that
+    /// reproduce it, where the nearest did not).
     fn snap<const C: usize>(
         &self,
         point: &[f64; 7],
         solve: &mut impl FnMut(f64, &mut Solutions<7, C>) -> Result<(), IkError>,
+        reproduces: &impl Fn(&[f64; 7]) -> bool,
         set: &mut Solutions<7, C>,
     ) -> Option<[f64; 7]> {
         let free = self.free_of(point);
@@ -438,7 +443,12 @@ impl Redundant {
         }
         set.clear();
         solve(free, set).ok()?;
-        let found = set.nearest(point, &[1.0; 7])?;
+        let mut found = set.nearest(point, &[1.0; 7])?;
+        if !reproduces(&found) {
+            // Rare: the nearest is one the closed form verified only to its looser tolerance.
+            set.retain(|q| reproduces(q));
+            found = set.nearest(point, &[1.0; 7])?;
+        }
         (max_difference(&found, point) <= SNAP_TOLERANCE).then_some(found)
     }
 }
