@@ -428,3 +428,34 @@ fn path_acceleration_is_the_jacobians_derivative() {
     check(&Iiwa14, &Iiwa14::DESCRIPTION, 78);
     check(&Panda, &Panda::DESCRIPTION, 79);
 }
+
+/// The iiwa 14 just outside the band where its stretched elbow counts as at the fold (q4 1e-6 to
+/// 1e-5 off it), near the shoulder singularity too (q2 1e-5 to 1e-4 off it), with joints 5 and 6
+/// exactly at their limits: there the distance fixes the trade of joints 3 and 5 only to about
+/// rounding / q4², and the plan's joint 5 comes out up to 1e-4 beyond its limit, which the snap
+/// onto the limits must close (`LIMIT_SNAP`). Every such source is solved with joint 7 at its own
+/// value, each solution within the limits and reproducing the pose within the fuzz contract's
+/// 1e-10 (the class of `fuzz_regressions/inverse/
+/// iiwa14_inverse_at_near_the_shoulder_singularity_and_stretched_joints_5_6_7_at_their_limits_no_solution`).
+#[test]
+fn iiwa14_near_the_fold_and_the_shoulder_singularity_with_joints_5_and_6_at_their_limits() {
+    let description = &Iiwa14::DESCRIPTION;
+    let limit = |j: usize| description.joints[j].limits.unwrap();
+    let elbows = [1e-6, 1.5e-6, 2e-6, 3e-6, 5e-6, 1e-5];
+    let shoulders = [1e-5, 3e-5, 1e-4];
+    let mut rng = SplitMix64::new(2412);
+    for k in 0..2_000 {
+        let mut source = random_joints(description, &mut rng);
+        let side = |bit: usize| if k >> bit & 1 == 0 { 1.0 } else { -1.0 };
+        source[3] = side(0) * elbows[k % elbows.len()];
+        source[1] = side(1) * shoulders[(k / elbows.len()) % shoulders.len()];
+        for (bit, joint) in [(2, 4), (3, 5)] {
+            source[joint] = if side(bit) > 0.0 {
+                limit(joint).upper
+            } else {
+                limit(joint).lower
+            };
+        }
+        assert_solved_at_own_parameter(&Iiwa14, description, &source);
+    }
+}

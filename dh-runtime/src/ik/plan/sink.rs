@@ -20,10 +20,15 @@ pub const VERIFY_ANGLE_TOLERANCE: f64 = 1e-9;
 /// computed up to √(rounding) off, and more where a second near-singular step divides that by a
 /// small sine (the Stanford arm's q4 at its limit with q2 1e-8 off the shoulder singularity and
 /// q5 0.006 off the wrist's came out 1e-6 beyond it; the iiwa 14's q2 and q6 at their limits with
-/// q4 1e-6 off the stretched elbow, 1e-7 to 1e-6). The joints solved after it then follow it (a
-/// few Gauss–Newton steps), and the moved solution is kept only if its forward kinematics reproduces the pose
-/// within [`SNAPPED_TOLERANCE`] with every joint within its limits.
-pub const LIMIT_SNAP: f64 = 1e-5;
+/// q4 1e-6 off the stretched elbow, 1e-7 to 1e-6). Most: just outside the band where joint 3 counts
+/// as at its fold (`Position::solve_along_fold`, the
+/// 7-joint arms' stretched elbow), the distance fixes the trade of the joints about the arm's line
+/// to rounding / the band's |a ⟂ ω2|² / ρ², 1e-16 / 1e-12 (the iiwa 14's q5 at its limit with q4
+/// 2e-6 off stretched and q2 3e-5 off the shoulder singularity came out 2.4e-5 beyond it). The
+/// joints solved after it then follow it (a few Gauss–Newton steps), and the moved solution is
+/// kept only if its forward kinematics reproduces the pose within [`SNAPPED_TOLERANCE`] with
+/// every joint within its limits: a wider window costs only where a branch is that near a limit.
+pub const LIMIT_SNAP: f64 = 1e-4;
 /// Largest position (metres) and orientation (radians) error of a solution with a joint moved onto
 /// its limit ([`LIMIT_SNAP`]): tighter than an unmoved solution's, the move being a correction.
 pub const SNAPPED_TOLERANCE: f64 = 1e-10;

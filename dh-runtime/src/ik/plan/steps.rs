@@ -893,8 +893,8 @@ const FOLD_DISTANCE: f64 = 1e-15;
 
 /// How far off ω2 (relative to ρ) [`Position::solve_along_fold`] puts the point at most: the
 /// joints that turn it (and the wrist after them) move by up to this (radians) along the family,
-/// over three times [`LIMIT_SNAP`](super::LIMIT_SNAP), which is how far beyond a limit the
-/// closed form's value of a joint at its limit comes out there.
+/// over the √(rounding) by which the closed form's value of a joint at its limit comes out beyond
+/// it there (what the sink's snap onto the limits closes, [`LIMIT_SNAP`](super::LIMIT_SNAP)).
 pub const FOLD_MEMBERS: f64 = 3e-7;
 
 /// How much (relative) [`Position::solve_along_fold`] may change |a|²: for the 7-joint arms
