@@ -7,7 +7,7 @@ use nalgebra::{Matrix3, Vector3};
 
 use super::super::angles::{trade_into, wrap};
 use super::super::subproblems::{harmonic, mat_vec, perpendicular, rotate, vector, Harmonic};
-use super::sink::Sink;
+use super::sink::{Bounds, Sink};
 use super::steps::{
     Angle, ArmBranch, ElbowBranch, ParallelWrist, Position, Shoulder, Wrist, SHOULDER_NEARLY_FREE,
     WRIST_FREE_SINE,
@@ -47,6 +47,7 @@ impl Spherical {
         rotation: &Matrix3<f64>,
         translation: &Vector3<f64>,
         seed: &[f64; 6],
+        bounds: Bounds<'_>,
         sink: &mut Sink<'_, C, F>,
     ) -> Result<(), IkError> {
         let wrist = turn(rotation, &self.wrist_in_tool) + translation;
@@ -69,15 +70,15 @@ impl Spherical {
         let mut blocked = false;
         for arm in &arms[..count] {
             // An arm branch outside the limits of joints 1–3 needs no wrist.
-            if !sink.within(&arm.q) {
+            if !bounds.within(&arm.q) {
                 blocked = true;
                 continue;
             }
             let mut wrists = [arm.q; 2];
             let n = self.wrists(arm, &axis6, &reference, seed[3], sink, &mut wrists);
             // At or near the singularity joints 4 and 6 trade: within the limits, if they can.
-            let corrected = self.fit_wrists(arm, &axis6, sink, &mut wrists, n);
-            push_wrists(sink, arm, &wrists[..n], corrected);
+            let corrected = self.fit_wrists(arm, &axis6, bounds, &mut wrists, n);
+            push_wrists(sink, bounds, arm, &wrists[..n], corrected);
         }
         if sink.out.is_empty() && count > 0 {
             // Joint 3 at its fold (the 7-joint arms' stretched elbow): along the family there.
@@ -103,18 +104,18 @@ impl Spherical {
     /// [`free_within_limits`](Self::free_within_limits) for each of the `n` wrist branches with
     /// joint 4 or 6 outside its limits; which of them the trade corrected (see there).
     #[inline(always)]
-    fn fit_wrists<const C: usize, F: Verify>(
+    fn fit_wrists(
         &self,
         arm: &ArmBranch,
         axis6: &Vector3<f64>,
-        sink: &Sink<'_, C, F>,
+        bounds: Bounds<'_>,
         wrists: &mut [[Angle; 3]; 2],
         n: usize,
     ) -> [bool; 2] {
         let mut corrected = [false; 2];
         for (wrist, corrected) in wrists[..n].iter_mut().zip(&mut corrected) {
-            if !(sink.allows(3, wrist[0].value) && sink.allows(5, wrist[2].value)) {
-                *corrected = self.free_within_limits(arm, axis6, sink, wrist);
+            if !(bounds.allows(3, wrist[0].value) && bounds.allows(5, wrist[2].value)) {
+                *corrected = self.free_within_limits(arm, axis6, bounds, wrist);
             }
         }
         corrected
@@ -129,21 +130,21 @@ impl Spherical {
     /// (a Stanford arm with q2 1e-8 off the shoulder singularity and q5 2.4e-5 off the wrist's
     /// put joint 4 5.6e-5 beyond its limit: the trade back moves the orientation by 1.3e-9).
     #[cold]
-    fn free_within_limits<const C: usize, F: Verify>(
+    fn free_within_limits(
         &self,
         arm: &ArmBranch,
         axis6: &Vector3<f64>,
-        sink: &Sink<'_, C, F>,
+        bounds: Bounds<'_>,
         wrist: &mut [Angle; 3],
     ) -> bool {
         let [q4, _, q6] = *wrist;
-        if sink.allows(3, q4.value) && sink.allows(5, q6.value) {
+        if bounds.allows(3, q4.value) && bounds.allows(5, q6.value) {
             return false;
         }
         let Some((sign, sine)) = self.wrist.free_sign(&self.position.undo(arm, axis6)) else {
             return false;
         };
-        let (limits4, limits6) = (sink.plan_limits(3), sink.plan_limits(5));
+        let (limits4, limits6) = (bounds.plan_limits(3), bounds.plan_limits(5));
         let shift = trade_into(q4.value, limits4, q6.value, limits6, sign);
         let Some(shift) = shift.filter(|s| s.abs() * sine <= WRIST_TRADE_CORRECTION) else {
             return false;
@@ -239,7 +240,7 @@ impl Spherical {
         for arm in arms {
             let mut wrists = [arm.q; 2];
             let n = self.wrists(arm, axis6, reference, seed4, sink, &mut wrists);
-            self.fit_wrists(arm, axis6, sink, &mut wrists, n);
+            self.fit_wrists(arm, axis6, sink.bounds, &mut wrists, n);
             for w in &wrists[..n] {
                 least = least.min(sink.limit_gap(&joined(arm, w)));
             }
@@ -259,13 +260,14 @@ impl Spherical {
         sink: &mut Sink<'_, C, F>,
     ) {
         for arm in arms {
-            if !sink.within(&arm.q) {
+            let bounds = sink.bounds;
+            if !bounds.within(&arm.q) {
                 continue;
             }
             let mut wrists = [arm.q; 2];
             let n = self.wrists(arm, axis6, reference, seed4, sink, &mut wrists);
-            let corrected = self.fit_wrists(arm, axis6, sink, &mut wrists, n);
-            push_wrists(sink, arm, &wrists[..n], corrected);
+            let corrected = self.fit_wrists(arm, axis6, bounds, &mut wrists, n);
+            push_wrists(sink, bounds, arm, &wrists[..n], corrected);
         }
     }
 
@@ -408,6 +410,7 @@ const WRIST_TRADE_CORRECTION: f64 = 1e-6;
 #[inline(always)]
 fn push_wrists<const C: usize, F: Verify>(
     sink: &mut Sink<'_, C, F>,
+    bounds: Bounds<'_>,
     arm: &ArmBranch,
     wrists: &[[Angle; 3]],
     corrected: [bool; 2],
@@ -416,7 +419,7 @@ fn push_wrists<const C: usize, F: Verify>(
         if corrected {
             sink.push_clamped(&joined(arm, w));
         } else {
-            sink.push(&joined(arm, w));
+            sink.push(bounds, &joined(arm, w));
         }
     }
 }
@@ -566,6 +569,7 @@ impl Parallel {
         rotation: &Matrix3<f64>,
         translation: &Vector3<f64>,
         seed: &[f64; 6],
+        bounds: Bounds<'_>,
         sink: &mut Sink<'_, C, F>,
     ) -> Result<(), IkError> {
         let shoulder = &self.shoulder;
@@ -605,7 +609,7 @@ impl Parallel {
                         .solve(&x, seed[1], &mut sink.failures, &mut elbows);
                     if n == 0 {
                         // Joint 6 free (axes 4 and 6 in line): another q6 may bring Q in reach.
-                        if let Some(free) = self.free_sixth(&u1, q5, &q6, &spin, sink) {
+                        if let Some(free) = self.free_sixth(&u1, q5, &q6, &spin, bounds) {
                             q6 = free;
                             (spin, x) = self.placed(rotation, &u1, q1, q5, &q6);
                             n = self
@@ -637,10 +641,10 @@ impl Parallel {
                         };
                         let q = [*q1, e.q2, e.q3, q4, *q5, q6];
                         if pass == 0 {
-                            if sink.within(&q[..3]) && clamped {
+                            if bounds.within(&q[..3]) && clamped {
                                 sink.push_clamped(&q);
-                            } else if sink.within(&q[..3]) {
-                                sink.push(&q);
+                            } else if bounds.within(&q[..3]) {
+                                sink.push(bounds, &q);
                             } else {
                                 blocked = true;
                             }
@@ -694,13 +698,13 @@ impl Parallel {
     /// W with the spin, so its distance from axis 2 is `K − 2 (A cos spin + B sin spin)`); `None`
     /// when joint 6 is not free or no q6 within the limits reaches.
     #[cold]
-    fn free_sixth<const C: usize, F: Verify>(
+    fn free_sixth(
         &self,
         u1: &Vector3<f64>,
         q5: &Angle,
         q6: &Angle,
         spin: &Angle,
-        sink: &Sink<'_, C, F>,
+        bounds: Bounds<'_>,
     ) -> Option<Angle> {
         let (sign, sine) = self.wrist.free_sign(q5)?;
         let most_turn = core::f64::consts::PI * WRIST_FREE_SINE / sine;
@@ -727,7 +731,7 @@ impl Parallel {
                 // spin + sign · q6 is fixed.
                 let value = wrap(q6.value - sign * turn);
                 if turn.abs() <= most_turn
-                    && sink.allows(5, value)
+                    && bounds.allows(5, value)
                     && best.is_none_or(|(t, _)| turn.abs() < t.abs())
                 {
                     best = Some((turn, value));

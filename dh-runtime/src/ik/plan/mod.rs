@@ -83,7 +83,7 @@ pub use refusal::{Mismatch, NotClosedForm};
 #[cfg(feature = "loader")]
 pub use runtime::ClosedForm;
 
-use sink::Sink;
+use sink::{Bounds, Sink};
 
 use super::angles::{nearest_outside, JointRange};
 
@@ -194,25 +194,21 @@ impl Plan {
         } else {
             (rotation, translation, seed)
         };
+        let bounds = Bounds { plan: self, mode };
         let mut sink = Sink {
-            reversed: self.reversed,
-            limits: &self.limits,
-            prismatic: &self.prismatic,
-            ranges: &self.ranges,
+            bounds,
             rotation: checked.0,
             translation: checked.1,
             out,
             verify,
             failures: Default::default(),
-            mode,
         };
+        let (rotation, translation, seed) = (&solve_rotation, &solve_translation, &solve_seed);
         match &self.family {
             Family::Spherical(plan) => {
-                plan.solve(&solve_rotation, &solve_translation, &solve_seed, &mut sink)?
+                plan.solve(rotation, translation, seed, bounds, &mut sink)?
             }
-            Family::Parallel(plan) => {
-                plan.solve(&solve_rotation, &solve_translation, &solve_seed, &mut sink)?
-            }
+            Family::Parallel(plan) => plan.solve(rotation, translation, seed, bounds, &mut sink)?,
         }
         if sink.out.is_empty() {
             return Err(sink.failures.error(&self.limit_pairs(), name));
@@ -244,26 +240,36 @@ impl Plan {
     /// 2π-equivalent) moved onto the nearest limit.
     #[inline(always)]
     fn within_limits(&self, seed: &[f64; 6]) -> [f64; 6] {
-        let moved = |j: usize| {
+        // Inlined (a closure need not be): for generated code the limits are constants.
+        #[inline(always)]
+        fn moved(plan: &Plan, seed: &[f64; 6], j: usize) -> f64 {
             let value = seed[j];
-            let Some(limits) = self.limits[j] else {
+            let Some(limits) = plan.limits[j] else {
                 return value;
             };
             let (lower, upper) = (limits.lower, limits.upper);
             if (value >= lower && value <= upper) || !value.is_finite() {
                 // Inside, or not a number to move (the pose check has refused the request).
                 value
-            } else if self.prismatic[j] {
+            } else if plan.prismatic[j] {
                 value.clamp(lower, upper)
-            } else if self.ranges[j].contains(value) {
+            } else if plan.ranges[j].contains(value) {
                 value
             } else if nearest_outside(value, lower, upper).1 < lower {
                 lower
             } else {
                 upper
             }
-        };
-        [moved(0), moved(1), moved(2), moved(3), moved(4), moved(5)]
+        }
+        // By hand, not `array::map` (not always inlined).
+        [
+            moved(self, seed, 0),
+            moved(self, seed, 1),
+            moved(self, seed, 2),
+            moved(self, seed, 3),
+            moved(self, seed, 4),
+            moved(self, seed, 5),
+        ]
     }
 
     /// The limits as `(lower, upper)` pairs.

@@ -4,7 +4,7 @@
 
 use nalgebra::{Matrix3, Vector3};
 
-use super::super::angles::{nearest_outside, JointRange};
+use super::super::angles::nearest_outside;
 use super::super::failures::Failures;
 use super::refine::Goal;
 use super::steps::Angle;
@@ -42,31 +42,23 @@ pub enum Mode {
     Branches,
 }
 
-/// Collects verified solutions into `out`.
-pub struct Sink<'a, const C: usize, F> {
-    pub(super) reversed: bool,
-    /// The plan's limits: read from the plan itself (for generated code a `const`, whose loads
-    /// fold), never from a copy on the stack that an opaque call could be assumed to change.
-    pub(super) limits: &'a [Option<crate::Limits>; 6],
-    pub(super) prismatic: &'a [bool; 6],
-    /// The same digested: what the hot path reads (see [`JointRange`]).
-    pub(super) ranges: &'a [JointRange; 6],
-    pub(super) rotation: Matrix3<f64>,
-    pub(super) translation: Vector3<f64>,
-    pub(super) out: &'a mut Solutions<6, C>,
-    pub(super) verify: F,
-    pub(super) failures: Failures,
+/// What a solve checks its branches against and that does not change while it runs: the plan (its
+/// limits and whether it is on the reversed chain; for generated code its `const` plan, so that
+/// they fold) and which solutions are wanted. Two words, passed by value down the hot path (in
+/// registers) rather than read through the [`Sink`]: a cold call that takes the sink (or a field
+/// of it) by `&mut`, or a larger struct by value (by pointer), lets its memory escape, and the
+/// limits read through it after one would be loads and comparisons at run time, not constants.
+#[derive(Clone, Copy)]
+pub struct Bounds<'a> {
+    pub(super) plan: &'a super::Plan,
     pub(super) mode: Mode,
 }
 
-impl<const C: usize, F> Sink<'_, C, F>
-where
-    F: Fn(&[(f64, f64); 6], &[f64; 6]) -> (Matrix3<f64>, Vector3<f64>),
-{
+impl Bounds<'_> {
     /// The description's index of the plan's joint `j` (0-based).
     #[inline(always)]
     fn joint(&self, j: usize) -> usize {
-        if self.reversed {
+        if self.plan.reversed {
             5 - j
         } else {
             j
@@ -78,13 +70,13 @@ where
     /// are constants once inlined (a loop over the joints would index them at run time).
     #[inline(always)]
     fn inside(&self, joint: usize, value: f64) -> bool {
-        self.ranges[joint].contains(value)
+        self.plan.ranges[joint].contains(value)
     }
 
     /// Joint `joint`'s limits as `(lower, upper)`.
     #[inline(always)]
     fn pair(&self, joint: usize) -> Option<(f64, f64)> {
-        self.limits[joint].map(|l| (l.lower, l.upper))
+        self.plan.limits[joint].map(|l| (l.lower, l.upper))
     }
 
     /// All limits as pairs (for the cold failure paths).
@@ -106,7 +98,7 @@ where
     }
 
     /// Whether the plan's joints 1–3 of `values` each have a value within their limits, or
-    /// within [`LIMIT_SNAP`] of one (which [`push`](Self::push) may move onto it).
+    /// within [`LIMIT_SNAP`] of one (which [`Sink::push`] may move onto it).
     #[inline(always)]
     pub fn within(&self, values: &[Angle]) -> bool {
         self.near(0, values[0].value)
@@ -129,7 +121,7 @@ where
         let Some((lower, upper)) = self.pair(joint) else {
             return true;
         };
-        let gap = if self.prismatic[joint] {
+        let gap = if self.plan.prismatic[joint] {
             (lower - value).max(value - upper)
         } else {
             nearest_outside(value, lower, upper).0
@@ -141,7 +133,42 @@ where
     /// `value`, and how many there are (step 2π; a prismatic joint: the value, clamped, or none).
     #[inline(always)]
     fn range(&self, joint: usize, value: f64) -> (f64, usize) {
-        self.ranges[joint].equivalents(value)
+        self.plan.ranges[joint].equivalents(value)
+    }
+
+    /// `values` (in the plan's order) and their `(sin, cos)` in the description's joint order.
+    #[inline(always)]
+    fn description_order(&self, values: &[Angle; 6]) -> ([f64; 6], [(f64, f64); 6]) {
+        let mut q = [0.0; 6];
+        let mut sin_cos = [(0.0, 1.0); 6];
+        for (j, angle) in values.iter().enumerate() {
+            let joint = self.joint(j);
+            q[joint] = angle.value;
+            sin_cos[joint] = angle.sin_cos;
+        }
+        (q, sin_cos)
+    }
+}
+
+/// Collects verified solutions into `out`.
+pub struct Sink<'a, const C: usize, F> {
+    /// What the cold paths check against (the hot path is handed the same by value).
+    pub(super) bounds: Bounds<'a>,
+    pub(super) rotation: Matrix3<f64>,
+    pub(super) translation: Vector3<f64>,
+    pub(super) out: &'a mut Solutions<6, C>,
+    pub(super) verify: F,
+    pub(super) failures: Failures,
+}
+
+impl<const C: usize, F> Sink<'_, C, F>
+where
+    F: Fn(&[(f64, f64); 6], &[f64; 6]) -> (Matrix3<f64>, Vector3<f64>),
+{
+    /// The limits of the plan's joint `j` (0-based) as `(lower, upper)` (for the cold paths).
+    #[inline(always)]
+    pub fn plan_limits(&self, j: usize) -> Option<(f64, f64)> {
+        self.bounds.plan_limits(j)
     }
 
     /// The squared position and angle errors of the forward kinematics of `q` against the pose.
@@ -172,7 +199,7 @@ where
             return false;
         }
         (*q, *sin_cos) = (moved, moved_sin_cos);
-        *ranges = core::array::from_fn(|j| self.range(j, q[j]));
+        *ranges = core::array::from_fn(|j| self.bounds.range(j, q[j]));
         true
     }
 
@@ -180,14 +207,15 @@ where
     /// tolerance ([`SNAPPED_TOLERANCE`]).
     #[cold]
     fn hold(&self, q: &mut [f64; 6], sin_cos: &mut [(f64, f64); 6]) -> bool {
+        let bounds = self.bounds;
         let beyond = |j: usize, value: f64| {
-            if self.range(j, value).1 > 0 {
+            if bounds.range(j, value).1 > 0 {
                 return None;
             }
-            let Some((lower, upper)) = self.pair(j) else {
+            let Some((lower, upper)) = bounds.pair(j) else {
                 return Some((f64::INFINITY, value));
             };
-            Some(if self.prismatic[j] {
+            Some(if bounds.plan.prismatic[j] {
                 (
                     (lower - value).max(value - upper),
                     value.clamp(lower, upper),
@@ -201,7 +229,7 @@ where
             verify: &self.verify,
             rotation: &self.rotation,
             translation: &self.translation,
-            prismatic: self.prismatic,
+            prismatic: &bounds.plan.prismatic,
         };
         goal.hold_on_limits(
             LIMIT_SNAP,
@@ -217,11 +245,12 @@ where
     /// plan's order) lie outside their limits: 0 for a branch within them.
     #[cold]
     pub fn limit_gap(&self, values: &[Angle; 6]) -> f64 {
-        let (q, _) = self.description_order(values);
-        let gap = |j: usize| match self.pair(j) {
-            Some(_) if self.inside(j, q[j]) => 0.0,
+        let bounds = self.bounds;
+        let (q, _) = bounds.description_order(values);
+        let gap = |j: usize| match bounds.pair(j) {
+            Some(_) if bounds.inside(j, q[j]) => 0.0,
             None => 0.0,
-            Some((lower, upper)) if self.prismatic[j] => (lower - q[j]).max(q[j] - upper),
+            Some((lower, upper)) if bounds.plan.prismatic[j] => (lower - q[j]).max(q[j] - upper),
             Some((lower, upper)) => nearest_outside(q[j], lower, upper).0,
         };
         gap(0) + gap(1) + gap(2) + gap(3) + gap(4) + gap(5)
@@ -230,27 +259,17 @@ where
     /// Records a branch whose joints `values` (in the plan's order) are blocked by the limits.
     #[cold]
     pub fn record_blocked(&mut self, values: &[Angle; 6]) {
-        let (q, _) = self.description_order(values);
-        let pairs = self.pairs();
-        self.failures.record_blocked(&q, &pairs, self.prismatic);
+        let bounds = self.bounds;
+        let (q, _) = bounds.description_order(values);
+        self.failures
+            .record_blocked(&q, &bounds.pairs(), &bounds.plan.prismatic);
     }
 
+    /// Verifies the branch `values` (in the plan's order) against `bounds` (the sink's own,
+    /// handed down the hot path by value, see [`Bounds`]) and adds its solutions.
     #[inline(always)]
-    fn description_order(&self, values: &[Angle; 6]) -> ([f64; 6], [(f64, f64); 6]) {
-        let mut q = [0.0; 6];
-        let mut sin_cos = [(0.0, 1.0); 6];
-        for (j, angle) in values.iter().enumerate() {
-            let joint = self.joint(j);
-            q[joint] = angle.value;
-            sin_cos[joint] = angle.sin_cos;
-        }
-        (q, sin_cos)
-    }
-
-    /// Verifies the branch `values` (in the plan's order) and adds its solutions.
-    #[inline(always)]
-    pub fn push(&mut self, values: &[Angle; 6]) {
-        self.push_with(values, false);
+    pub fn push(&mut self, bounds: Bounds<'_>, values: &[Angle; 6]) {
+        self.push_with(bounds, values, false);
     }
 
     /// [`push`](Self::push) for a branch solved with the point pulled onto the edge of the
@@ -262,7 +281,7 @@ where
     /// is within the verification's tolerance.
     #[cold]
     pub fn push_clamped(&mut self, values: &[Angle; 6]) {
-        self.push_with(values, true);
+        self.push_with(self.bounds, values, true);
     }
 
     /// Where a branch misses the pose by `(position2, angle2)` (at most
@@ -288,16 +307,16 @@ where
     }
 
     #[inline(always)]
-    fn push_with(&mut self, values: &[Angle; 6], clamped: bool) {
-        let (mut q, mut sin_cos) = self.description_order(values);
+    fn push_with(&mut self, bounds: Bounds<'_>, values: &[Angle; 6], clamped: bool) {
+        let (mut q, mut sin_cos) = bounds.description_order(values);
         // Joint by joint with literal indices (see `inside`).
         let mut ranges = [
-            self.range(0, q[0]),
-            self.range(1, q[1]),
-            self.range(2, q[2]),
-            self.range(3, q[3]),
-            self.range(4, q[4]),
-            self.range(5, q[5]),
+            bounds.range(0, q[0]),
+            bounds.range(1, q[1]),
+            bounds.range(2, q[2]),
+            bounds.range(3, q[3]),
+            bounds.range(4, q[4]),
+            bounds.range(5, q[5]),
         ];
         if ranges[0].1 == 0
             || ranges[1].1 == 0
@@ -307,8 +326,8 @@ where
             || ranges[5].1 == 0
         {
             if !self.snap(&mut q, &mut sin_cos, &mut ranges) {
-                let pairs = self.pairs();
-                self.failures.record_blocked(&q, &pairs, self.prismatic);
+                self.failures
+                    .record_blocked(&q, &bounds.pairs(), &bounds.plan.prismatic);
                 return;
             }
         } else {
@@ -334,9 +353,9 @@ where
                 }
             }
         }
-        let joint_ranges = self.ranges;
+        let joint_ranges = &bounds.plan.ranges;
         let v = |joint: usize, k: usize| joint_ranges[joint].equivalent(ranges[joint].0, k);
-        if self.mode == Mode::Branches {
+        if bounds.mode == Mode::Branches {
             // The equivalent nearest 0 of each joint.
             let nearest = |joint: usize| {
                 let mut best = v(joint, 0);
