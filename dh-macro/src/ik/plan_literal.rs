@@ -241,13 +241,14 @@ fn wrist(w: &Wrist) -> TokenStream {
     ]
     .map(vector);
     let [dot45, dot56] = [w.dot45, w.dot56].map(float);
+    let flip5 = vector(&w.flip5);
     let orthogonal = w.orthogonal;
     quote! {
         ::dh_runtime::__private::Wrist {
             axis4: #axis4, axis5: #axis5, axis6: #axis6, cross45: #cross45,
             orthogonal: #orthogonal, dot45: #dot45, dot56: #dot56, cross56: #cross56,
             axis6_perpendicular: #perpendicular, reference: #reference,
-            reference_turned: #turned,
+            reference_turned: #turned, flip5: #flip5,
         }
     }
 }

@@ -295,6 +295,10 @@ fn spherical(g: &Geometry) -> Result<Family, Mismatch> {
     let rotation = g.zero.rotation.to_rotation_matrix();
     let reference = reference_for(&w6);
     let (dot45, dot56) = (snap_scalar(w4.dot(&w5)), snap_scalar(w5.dot(&w6)));
+    // β, the angle about ω5 from ω4 to ω6 (for an orthogonal wrist: ω6 = R5(β) ω4).
+    let beta = w5.cross(&w4).dot(&w6).atan2(w4.dot(&w6));
+    let twice = snap_scalar(2.0 * beta);
+    let flip5 = [twice, snap_scalar(twice.cos()), snap_scalar(twice.sin())];
     Ok(Family::Spherical(Spherical {
         wrist_in_tool: array(snap(g.zero.inverse_transform_point(&centre.into()).coords)),
         tool_axis6: array(snap(rotation.transpose() * w6)),
@@ -312,6 +316,7 @@ fn spherical(g: &Geometry) -> Result<Family, Mismatch> {
             axis6_perpendicular: array(snap(w6 - w5 * dot56)),
             reference: array(reference),
             reference_turned: array(snap(w6.cross(&reference))),
+            flip5,
         },
     }))
 }

@@ -987,6 +987,10 @@ pub struct Wrist {
     pub reference: [f64; 3],
     /// ω6 × e.
     pub reference_turned: [f64; 3],
+    /// For an orthogonal wrist, `[2β, cos 2β, sin 2β]` with β the angle about ω5 from ω4 to ω6 at
+    /// q = 0 (0 for a straight wrist there): the second branch is (q4 + π, −q5 − 2β, q6 + π), no
+    /// step of its own ([`Wrist::flipped`]).
+    pub flip5: [f64; 3],
 }
 
 impl Wrist {
@@ -1012,7 +1016,9 @@ impl Wrist {
                 }
             }
         };
-        for branch in out[..count].iter_mut() {
+        // An orthogonal wrist's second branch follows from its first (see `flip5`).
+        let solved = if self.orthogonal { 1 } else { count };
+        for branch in out[..solved].iter_mut() {
             let [q4, q5, _] = *branch;
             let rest = rotate(
                 &self.axis5,
@@ -1026,7 +1032,27 @@ impl Wrist {
             );
             branch[2] = Angle::from_cos_sin(c6, s6);
         }
+        if self.orthogonal && count == 2 {
+            out[1] = self.flipped(&out[0]);
+        }
         count
+    }
+
+    /// The other branch of an orthogonal wrist at the same orientation: with ω4 ⟂ ω5 ⟂ ω6,
+    /// R4(π) R5(θ) R4(π)⁻¹ = R5(−θ) and R4(π) R6(π) = R5(−2β) (ω6 = R5(β) ω4), so
+    /// R4(q4 + π) R5(−q5 − 2β) R6(q6 + π) = R4(q4) R5(q5) R6(q6): two half turns and a
+    /// reflection instead of the steps' rotations, dot products, square root and two `atan2`.
+    #[inline(always)]
+    fn flipped(&self, branch: &WristBranch) -> WristBranch {
+        let [q4, q5, q6] = *branch;
+        let [twice, c, s] = self.flip5;
+        let (s5, c5) = q5.sin_cos;
+        let q5 = Angle {
+            value: wrap(-q5.value - twice),
+            // sin(−q5 − 2β), cos(−q5 − 2β).
+            sin_cos: (-(s5 * c + c5 * s), c5 * c - s5 * s),
+        };
+        [q4.half_turn(), q5, q6.half_turn()]
     }
 
     /// At or near the singularity (axis 6 turned onto ω4's line within
@@ -1056,18 +1082,17 @@ impl Wrist {
         } else {
             (Angle::from_cos_sin(-b / off, a / off), 2)
         };
-        for (k, slot) in out.iter_mut().enumerate().take(count) {
-            let q4 = if k == 0 { first } else { first.half_turn() };
-            let y = rotate(&self.axis4, q4.cos(), -q4.sin(), target);
-            let (rc, rs) = planar_rotation_from(&self.axis5, &self.axis6, &self.cross56, &y);
-            let q5 = Angle::from_cos_sin(rc, rs);
-            let norm = math::sqrt(rc * rc + rs * rs);
-            let q5 = Angle {
-                value: q5.value,
-                sin_cos: (rs / norm, rc / norm),
-            };
-            *slot = [q4, q5, q4];
-        }
+        // The first branch only: [`solve`](Self::solve) flips it into the second.
+        let q4 = first;
+        let y = rotate(&self.axis4, q4.cos(), -q4.sin(), target);
+        let (rc, rs) = planar_rotation_from(&self.axis5, &self.axis6, &self.cross56, &y);
+        let q5 = Angle::from_cos_sin(rc, rs);
+        let norm = math::sqrt(rc * rc + rs * rs);
+        let q5 = Angle {
+            value: q5.value,
+            sin_cos: (rs / norm, rc / norm),
+        };
+        out[0] = [q4, q5, q4];
         count
     }
 
