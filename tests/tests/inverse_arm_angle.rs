@@ -447,3 +447,34 @@ fn near_the_shoulder_singularity_joint_3_trades_onto_its_limit() {
         seven::assert_solved_at_own_parameter(&Arm, description(), &source);
     }
 }
+
+/// Within 1e-10 of the wrist's singularity (q6 from 2e-11 to 9.9e-11), where the arm angle's
+/// solver once counted joint 5 as free and kept its seed, which misses the pose by up to 2 |q6|
+/// (1.8e-10 rad in the fuzz input `fuzz_regressions/inverse/
+/// iiwa14_arm_angle_wrist_within_1e-10_of_singular_joint_3_at_its_limit_misses_by_1.8e-10`, whose
+/// joint 3 at its limit kept the polish from closing it): joint 5 now comes from the tilt, and
+/// every source, some with joint 3 at its limit and joint 2 near the shoulder's singularity, is
+/// solved at its own arm angle, each solution within the limits and reproducing the pose within
+/// 1e-10.
+#[test]
+fn within_1e_10_of_the_singular_wrist_joint_5_is_not_free() {
+    let limits = description().joints[2].limits.unwrap();
+    let sixths = [2e-11, 5e-11, 9e-11, 9.9e-11];
+    let mut rng = SplitMix64::new(2412);
+    for k in 0..4_000 {
+        let mut source = random_joints(&mut rng);
+        let side = |bit: usize| if k >> bit & 1 == 0 { 1.0 } else { -1.0 };
+        source[5] = side(0) * sixths[k / 16 % sixths.len()];
+        if k >> 1 & 1 == 0 {
+            source[2] = if side(2) > 0.0 {
+                limits.upper
+            } else {
+                limits.lower
+            };
+        }
+        if k >> 3 & 1 == 0 {
+            source[1] = side(2) * 2.2e-4;
+        }
+        seven::assert_solved_at_own_parameter(&Arm, description(), &source);
+    }
+}

@@ -72,8 +72,13 @@ type SinCos = (f64, f64);
 pub const ARM_ANGLE_REFERENCE: f64 = 0.0;
 
 /// Below this `ρ` (the product of the two lengths of a subproblem 1, relative to their scale) the
-/// angle is free and the seed's is kept.
-const FREE_ANGLE: f64 = 1e-20;
+/// angle is free and the seed's is kept. At the shoulder's or the wrist's singularity both lengths
+/// are about the sine of joint 2 (6), so the seed's angle misses the pose by up to twice that
+/// sine, √ρ: 1e-26 keeps that within 2e-13 (at 1e-20, q6 = 9e-11 missed by 1.8e-10 rad), and
+/// still above the rounding of a pose exactly at the singularity (lengths of 1e-16, ρ 1e-32),
+/// where the seed is kept. Above it the angle comes from the two vectors, to rounding / their
+/// lengths, which moves the pose by rounding only (the lengths times that).
+const FREE_ANGLE: f64 = 1e-26;
 
 /// The rotation by `(sin, cos)` about the constant unit `axis`, as a matrix (Rodrigues).
 #[inline(always)]
