@@ -478,3 +478,33 @@ fn within_1e_10_of_the_singular_wrist_joint_5_is_not_free() {
         seven::assert_solved_at_own_parameter(&Arm, description(), &source);
     }
 }
+
+/// Near the stretched elbow (q4 1e-6 to 1e-5 off) with joints 5 and 6 both exactly at their
+/// limits: holding joint 6 on its limit makes the others follow, and they push joint 5 beyond
+/// its own by more than the closed form's hair (1.4e-7 against the 1e-7 window in the fuzz input
+/// `fuzz_regressions/inverse/iiwa14_arm_angle_stretched_elbow_joints_5_6_at_their_limits_pushed_beyond`);
+/// such a pushed joint is held too. Every source is solved at its own arm angle, each solution
+/// within the limits and reproducing the pose within 1e-10.
+#[test]
+fn near_the_stretched_elbow_a_joint_the_followers_push_beyond_its_limit_is_held() {
+    let limit = |j: usize| description().joints[j].limits.unwrap();
+    let elbows = [1e-6, 2e-6, 5e-6, 1e-5];
+    let seconds = [1e-4, 1e-3, 1e-2];
+    let mut rng = SplitMix64::new(2413);
+    for k in 0..2_000 {
+        let mut source = random_joints(&mut rng);
+        let side = |bit: usize| if k >> bit & 1 == 0 { 1.0 } else { -1.0 };
+        source[3] = side(0) * elbows[k / 8 % elbows.len()];
+        source[1] = side(1) * seconds[k / 32 % seconds.len()];
+        let at = |joint: usize| {
+            if side(2) > 0.0 {
+                limit(joint).upper
+            } else {
+                limit(joint).lower
+            }
+        };
+        source[4] = at(4);
+        source[5] = at(5);
+        seven::assert_solved_at_own_parameter(&Arm, description(), &source);
+    }
+}

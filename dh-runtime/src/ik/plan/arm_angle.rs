@@ -586,6 +586,13 @@ fn push<const C: usize>(
 /// asked for.
 const ARM_ANGLE_LIMIT_SNAP: f64 = 1e-7;
 
+/// How far beyond a limit the arm angle's solver holds a joint that the followers of a held one
+/// pushed beyond it ([`Goal::hold_on_limits`]): their move is the held joint's over a lever arm
+/// (joint 5 came out 1.4e-7 to 5e-6 beyond its limit when joint 6 was held on its own, the elbow
+/// 1e-6 to 2e-6 off stretched), a least-squares move across the self-motion, which the round
+/// trip's 1e-12 still holds at this width (unlike a first window of 1e-5, see above).
+const ARM_ANGLE_PUSHED_SNAP: f64 = 1e-5;
+
 /// Where the axis `turned` (the axis of joint 3 or 7 as the two joints before it must place it)
 /// nearly lines up with `axis` (joint 1's or 5's; [`WRIST_NEARLY_FREE_SINE`]): the sign of the
 /// trade between the two joints (see [`trade_into`]) and the sine of the angle between the axes.
@@ -675,7 +682,7 @@ fn snap_onto_limits(
         prismatic: &[false; 7],
     };
     goal.hold_on_limits(
-        ARM_ANGLE_LIMIT_SNAP,
+        (ARM_ANGLE_LIMIT_SNAP, ARM_ANGLE_PUSHED_SNAP),
         beyond,
         |q, sin_cos| miss(verify, (rotation, translation), q, sin_cos),
         SNAPPED_TOLERANCE * SNAPPED_TOLERANCE,

@@ -185,7 +185,10 @@ where
     }
 
     /// Moves each joint of `q` that lies beyond its limits (`beyond(j, value)`: how far, and the
-    /// limit; `None` within them) by at most `window` onto the limit and holds it there, the other
+    /// limit; `None` within them) by at most `window.0` onto the limit (`window.1` for one the
+    /// followers pushed beyond: their move over the held joint's lever arm can exceed the closed
+    /// form's hair, by 5e-6 against the arm angle's 1e-7 near the stretched elbow with joints 5
+    /// and 6 at their limits) and holds it there, the other
     /// joints following ([`follow_held_joints`](Self::follow_held_joints)) where the move alone misses the pose; a joint the
     /// followers push beyond its own limit is held on it in turn and the rest follow again (at the
     /// 7-joint arms' stretched elbow with joints 2 and 6 both at their limits, moving joint 2 onto
@@ -197,7 +200,7 @@ where
     #[cold]
     pub fn hold_on_limits(
         &self,
-        window: f64,
+        (window, pushed_window): (f64, f64),
         beyond: impl Fn(usize, f64) -> Option<(f64, f64)>,
         miss: impl Fn(&[f64; N], &[(f64, f64); N]) -> (f64, f64),
         tolerance2: f64,
@@ -207,7 +210,8 @@ where
         let aim2 = 0.01 * tolerance2;
         let mut held = [false; N];
         // Each round but the first holds at least one more joint: N + 1 rounds hold them all.
-        for _ in 0..=N {
+        for round in 0..=N {
+            let window = if round == 0 { window } else { pushed_window };
             for j in 0..N {
                 let Some((gap, limit)) = beyond(j, q[j]) else {
                     continue;

@@ -232,7 +232,7 @@ where
             prismatic: &bounds.plan.prismatic,
         };
         goal.hold_on_limits(
-            LIMIT_SNAP,
+            (LIMIT_SNAP, LIMIT_SNAP),
             beyond,
             |q, sin_cos| self.miss(q, sin_cos),
             SNAPPED_TOLERANCE * SNAPPED_TOLERANCE,
