@@ -305,7 +305,7 @@ impl Spherical {
             };
             (arms, count)
         };
-        let whole = sink.plan_limits(0).unwrap_or((-PI, PI));
+        let whole = sink.bounds.plan_limits(0).unwrap_or((-PI, PI));
         // Where to look: the whole range of a free joint 1; for a nearly free one, about each
         // computed value as far as the point stays within SHOULDER_NEARLY_FREE.
         let mut windows = [whole; 2];

@@ -185,18 +185,18 @@ where
     }
 
     /// Moves each joint of `q` that lies beyond its limits (`beyond(j, value)`: how far, and the
-    /// limit; `None` within them) by at most `window.0` onto the limit (`window.1` for one the
-    /// followers pushed beyond: their move over the held joint's lever arm can exceed the closed
-    /// form's hair, by 5e-6 against the arm angle's 1e-7 near the stretched elbow with joints 5
-    /// and 6 at their limits) and holds it there, the other
-    /// joints following ([`follow_held_joints`](Self::follow_held_joints)) where the move alone misses the pose; a joint the
-    /// followers push beyond its own limit is held on it in turn and the rest follow again (at the
-    /// 7-joint arms' stretched elbow with joints 2 and 6 both at their limits, moving joint 2 onto
-    /// its limit moves joint 6 off its own). With no joint beyond its limits this polishes `q`.
-    /// True when every joint ends within its limits and `miss` (the squared position and angle
-    /// errors) is within `tolerance2`, the followers aiming at a hundredth of it (so that a kept
-    /// solution is not within it only by this measure of the error); false with `q` partly moved
-    /// where a joint lies beyond `window` or the followers do not reproduce the pose.
+    /// limit; `None` within them) by at most `window.0` onto the limit and holds it there, the
+    /// other joints following ([`follow_held_joints`](Self::follow_held_joints)) where the move
+    /// alone misses the pose; a joint the followers push beyond its own limit, by at most
+    /// `window.1`, is held on it in turn and the rest follow again (at the 7-joint arms' stretched
+    /// elbow with joints 2 and 6 both at their limits, moving joint 2 onto its limit moves joint 6
+    /// off its own; their move over the held joint's lever arm can exceed the closed form's hair,
+    /// by 5e-6 against the arm angle's first window of 1e-7 with joints 5 and 6 at their limits).
+    /// With no joint beyond its limits this polishes `q`. True when every joint ends within its
+    /// limits and `miss` (the squared position and angle errors) is within `tolerance2`, the
+    /// followers aiming at a hundredth of it (so that a kept solution is not within it only by
+    /// this measure of the error); false with `q` partly moved where a joint lies beyond its
+    /// window or the followers do not reproduce the pose.
     #[cold]
     pub fn hold_on_limits(
         &self,

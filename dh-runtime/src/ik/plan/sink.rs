@@ -165,12 +165,6 @@ impl<const C: usize, F> Sink<'_, C, F>
 where
     F: Fn(&[(f64, f64); 6], &[f64; 6]) -> (Matrix3<f64>, Vector3<f64>),
 {
-    /// The limits of the plan's joint `j` (0-based) as `(lower, upper)` (for the cold paths).
-    #[inline(always)]
-    pub fn plan_limits(&self, j: usize) -> Option<(f64, f64)> {
-        self.bounds.plan_limits(j)
-    }
-
     /// The squared position and angle errors of the forward kinematics of `q` against the pose.
     #[inline(always)]
     fn miss(&self, q: &[f64; 6], sin_cos: &[(f64, f64); 6]) -> (f64, f64) {
