@@ -459,3 +459,35 @@ fn iiwa14_near_the_fold_and_the_shoulder_singularity_with_joints_5_and_6_at_thei
         assert_solved_at_own_parameter(&Iiwa14, description, &source);
     }
 }
+
+/// The iiwa 14 at the fold (q4 within 1e-6 of the stretched elbow, where the distance leaves the
+/// trade of joints 3 and 5 to the family along the fold) and near the shoulder singularity (q2
+/// 1e-5 to 1e-4 off it), with joints 5, 6 and 7 exactly at their limits: along the family joint 6
+/// moves by 1e-8 while joint 5 turns through its range, so the members within the limits are a
+/// single one, where both are on their limits; the other branch of the nearly free shoulder
+/// (joints 1 and 3 traded into their limits) looks within the limits at many members but moves
+/// the orientation by the trade (3.9e-7 rad here), which no polish closes. The family's scan must
+/// score that correction, not hide the exact member behind it (the class of
+/// `fuzz_regressions/inverse/iiwa14_inverse_at_at_the_fold_near_the_shoulder_singularity_joints_5_6_7_at_their_limits_no_solution*`).
+#[test]
+fn iiwa14_at_the_fold_near_the_shoulder_singularity_with_joints_5_6_and_7_at_their_limits() {
+    let description = &Iiwa14::DESCRIPTION;
+    let limit = |j: usize| description.joints[j].limits.unwrap();
+    let elbows = [3e-9, 1.2e-8, 2.6e-8, 1e-7, 5e-7];
+    let shoulders = [1e-5, 3.2e-5, 1e-4];
+    let mut rng = SplitMix64::new(24_122);
+    for k in 0..2_000 {
+        let mut source = random_joints(description, &mut rng);
+        let side = |bit: usize| if k >> bit & 1 == 0 { 1.0 } else { -1.0 };
+        source[3] = side(0) * elbows[k % elbows.len()];
+        source[1] = side(1) * shoulders[(k / elbows.len()) % shoulders.len()];
+        for (bit, joint) in [(2, 4), (3, 5), (4, 6)] {
+            source[joint] = if side(bit) > 0.0 {
+                limit(joint).upper
+            } else {
+                limit(joint).lower
+            };
+        }
+        assert_solved_at_own_parameter(&Iiwa14, description, &source);
+    }
+}

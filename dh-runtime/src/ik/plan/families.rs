@@ -102,7 +102,7 @@ impl Spherical {
     }
 
     /// [`free_within_limits`](Self::free_within_limits) for each of the `n` wrist branches with
-    /// joint 4 or 6 outside its limits; which of them the trade corrected (see there).
+    /// joint 4 or 6 outside its limits; by how much the trade corrected each (see there).
     #[inline(always)]
     fn fit_wrists(
         &self,
@@ -111,8 +111,8 @@ impl Spherical {
         bounds: Bounds<'_>,
         wrists: &mut [[Angle; 3]; 2],
         n: usize,
-    ) -> [bool; 2] {
-        let mut corrected = [false; 2];
+    ) -> [f64; 2] {
+        let mut corrected = [0.0; 2];
         for (wrist, corrected) in wrists[..n].iter_mut().zip(&mut corrected) {
             if !(bounds.allows(3, wrist[0].value) && bounds.allows(5, wrist[2].value)) {
                 *corrected = self.free_within_limits(arm, axis6, bounds, wrist);
@@ -123,12 +123,13 @@ impl Spherical {
 
     /// At or near the wrist singularity (only q4 + s·q6 determined, joint 4 kept its seed; or
     /// nearly so, see [`WRIST_NEARLY_FREE_SINE`](super::WRIST_NEARLY_FREE_SINE)), the least shift
-    /// of joints 4 and 6 along it that puts both within their limits. True where the shift moves
-    /// the orientation by more than π · [`WRIST_FREE_SINE`] (up to [`WRIST_TRADE_CORRECTION`]): a
-    /// correction of the rounding / sine the solved pair carries near the singularity, after
-    /// which the branch must be polished to [`SNAPPED_TOLERANCE`](super::SNAPPED_TOLERANCE)
-    /// (a Stanford arm with q2 1e-8 off the shoulder singularity and q5 2.4e-5 off the wrist's
-    /// put joint 4 5.6e-5 beyond its limit: the trade back moves the orientation by 1.3e-9).
+    /// of joints 4 and 6 along it that puts both within their limits. How far (radians) the
+    /// shift moves the orientation where that is more than π · [`WRIST_FREE_SINE`] (up to
+    /// [`WRIST_TRADE_CORRECTION`]), else 0: a correction of the rounding / sine the solved pair
+    /// carries near the singularity, after which the branch must be polished to
+    /// [`SNAPPED_TOLERANCE`](super::SNAPPED_TOLERANCE) (a Stanford arm with q2 1e-8 off the
+    /// shoulder singularity and q5 2.4e-5 off the wrist's put joint 4 5.6e-5 beyond its limit:
+    /// the trade back moves the orientation by 1.3e-9).
     #[cold]
     fn free_within_limits(
         &self,
@@ -136,29 +137,35 @@ impl Spherical {
         axis6: &Vector3<f64>,
         bounds: Bounds<'_>,
         wrist: &mut [Angle; 3],
-    ) -> bool {
+    ) -> f64 {
         let [q4, _, q6] = *wrist;
         if bounds.allows(3, q4.value) && bounds.allows(5, q6.value) {
-            return false;
+            return 0.0;
         }
         let Some((sign, sine)) = self.wrist.free_sign(&self.position.undo(arm, axis6)) else {
-            return false;
+            return 0.0;
         };
         let (limits4, limits6) = (bounds.plan_limits(3), bounds.plan_limits(5));
         let shift = trade_into(q4.value, limits4, q6.value, limits6, sign);
         let Some(shift) = shift.filter(|s| s.abs() * sine <= WRIST_TRADE_CORRECTION) else {
-            return false;
+            return 0.0;
         };
         wrist[0] = Angle::kept(q4.value + shift);
         wrist[2] = Angle::kept(q6.value - sign * shift);
-        shift.abs() * sine > PI * WRIST_FREE_SINE
+        let correction = shift.abs() * sine;
+        if correction > PI * WRIST_FREE_SINE {
+            correction
+        } else {
+            0.0
+        }
     }
 
     /// Where joint 3 is at its fold ([`Position::solve_along_fold`]: the 7-joint arms' stretched
     /// elbow, where joints 3 and 5 trade along a family of solutions that the pose fixes only to
     /// rounding, joints 2 and 6 moving with it by up to [`FOLD_MEMBERS`](super::steps::FOLD_MEMBERS))
     /// and every branch is blocked by a limit: the branches of the member nearest the plan's own
-    /// (least offset) among [`FOLD_SCAN`] whose branches are within the limits, or else of the
+    /// (least offset) among [`FOLD_SCAN`] whose branches are within the limits (and need no
+    /// trade of the wrist that moves the orientation, see [`least_gap`](Self::least_gap)), or else of the
     /// member that golden-section searches around the scan's least local minima of the limit gap
     /// find (whose last 1e-7 the sink's snap onto the limits closes). The members are scanned
     /// both on a geometric scale (the trade of joints 3 and 5 turns through most of its range
@@ -226,7 +233,11 @@ impl Spherical {
     }
 
     /// The least limit gap (0: within the limits) over the wrist branches of `arms`, each wrist
-    /// fitted to the limits where joints 4 and 6 trade.
+    /// fitted to the limits where joints 4 and 6 trade, plus what that trade corrected (radians,
+    /// see [`free_within_limits`](Self::free_within_limits)): such a branch is kept only where
+    /// the polish closes the correction, which it need not (at the iiwa's fold with q2 3e-5 off
+    /// the shoulder singularity, joints 1 and 3 traded by 0.012 moved the orientation by 3.9e-7
+    /// that no polish closed), so it must not hide the members the snap reaches exactly.
     #[inline]
     fn least_gap<const C: usize, F: Verify>(
         &self,
@@ -240,9 +251,9 @@ impl Spherical {
         for arm in arms {
             let mut wrists = [arm.q; 2];
             let n = self.wrists(arm, axis6, reference, seed4, sink, &mut wrists);
-            self.fit_wrists(arm, axis6, sink.bounds, &mut wrists, n);
-            for w in &wrists[..n] {
-                least = least.min(sink.limit_gap(&joined(arm, w)));
+            let corrected = self.fit_wrists(arm, axis6, sink.bounds, &mut wrists, n);
+            for (w, correction) in wrists[..n].iter().zip(corrected) {
+                least = least.min(sink.limit_gap(&joined(arm, w)) + correction);
             }
         }
         least
@@ -413,10 +424,10 @@ fn push_wrists<const C: usize, F: Verify>(
     bounds: Bounds<'_>,
     arm: &ArmBranch,
     wrists: &[[Angle; 3]],
-    corrected: [bool; 2],
+    corrected: [f64; 2],
 ) {
     for (w, &corrected) in wrists.iter().zip(&corrected) {
-        if corrected {
+        if corrected > 0.0 {
             sink.push_clamped(&joined(arm, w));
         } else {
             sink.push(bounds, &joined(arm, w));
