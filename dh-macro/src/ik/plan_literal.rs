@@ -259,7 +259,14 @@ fn parallel(p: &Parallel) -> TokenStream {
     let w = &p.wrist;
     let [normal, axis5, axis6, spin, spin_turned] =
         [&w.normal, &w.axis5, &w.axis6, &w.spin, &w.spin_turned].map(vector);
-    let [a, b, offset, r2] = [w.cos_coefficient, w.sin_coefficient, w.offset, w.r2].map(float);
+    let [a, b, offset, r2, twice_phase] = [
+        w.cos_coefficient,
+        w.sin_coefficient,
+        w.offset,
+        w.r2,
+        w.twice_phase,
+    ]
+    .map(float);
     let orthogonal = w.orthogonal;
     let [point2, in_tool, tool_axis6, offset_vector] =
         [&p.point2, &p.intersection_in_tool, &p.tool_axis6, &p.offset].map(vector);
@@ -277,7 +284,7 @@ fn parallel(p: &Parallel) -> TokenStream {
             wrist: ::dh_runtime::__private::ParallelWrist {
                 normal: #normal, axis5: #axis5, axis6: #axis6, cos_coefficient: #a,
                 sin_coefficient: #b, offset: #offset, r2: #r2, orthogonal: #orthogonal,
-                spin: #spin, spin_turned: #spin_turned,
+                spin: #spin, spin_turned: #spin_turned, twice_phase: #twice_phase,
             },
             intersection_in_tool: #in_tool,
             tool_axis6: #tool_axis6,

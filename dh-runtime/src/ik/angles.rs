@@ -157,6 +157,19 @@ impl JointRange {
         (first, count)
     }
 
+    /// Whether `value` is itself the joint's value nearest 0 inside the range (what
+    /// `inverse_branches` returns): within the limits themselves (not the tolerance band, where
+    /// the equivalent is clamped) and, for a revolute joint, in (−π, π), where every other
+    /// equivalent is farther from 0 (at ±π the tie goes to the lower one).
+    #[inline(always)]
+    pub fn is_nearest_zero(&self, value: f64) -> bool {
+        let turn = self.prismatic || (value > -PI && value < PI);
+        match self.limits {
+            Some((lower, upper)) => turn && value >= lower && value <= upper,
+            None => turn,
+        }
+    }
+
     /// Whether some value of the joint equivalent to `value` lies inside the range.
     #[inline(always)]
     pub fn contains(&self, value: f64) -> bool {
@@ -213,6 +226,32 @@ pub fn wrap(angle: f64) -> f64 {
         wrapped + TAU
     } else {
         wrapped.min(PI)
+    }
+}
+
+/// [`wrap`] for an angle within [−3π, 3π] (a sum or difference of three angles in [−π, π]):
+/// at most two exact steps of 2π, no division.
+///
+/// ```
+/// use dh_runtime::ik::angles::wrap_three;
+/// use std::f64::consts::PI;
+/// assert!((wrap_three(2.5 * PI) - 0.5 * PI).abs() < 1e-15);
+/// assert_eq!(wrap_three(-3.0 * PI), PI);
+/// assert_eq!(wrap_three(0.5), 0.5);
+/// ```
+#[inline(always)]
+pub fn wrap_three(angle: f64) -> f64 {
+    let once = if angle > PI {
+        angle - TAU
+    } else if angle <= -PI {
+        angle + TAU
+    } else {
+        return angle;
+    };
+    if once <= -PI {
+        once + TAU
+    } else {
+        once
     }
 }
 

@@ -385,6 +385,7 @@ fn parallel_family(g: &Geometry) -> Result<Family, Mismatch> {
             orthogonal: n5 == 0.0 && c56 == 0.0,
             spin: array(spin),
             spin_turned: array(snap(n.cross(&spin))),
+            twice_phase: 2.0 * sin_k.atan2(cos_k),
         },
         intersection_in_tool: array(snap(g.zero.inverse_transform_point(&w0.into()).coords)),
         tool_axis6: array(snap(rotation.transpose() * w6)),

@@ -5,7 +5,7 @@ use core::f64::consts::PI;
 
 use nalgebra::{Matrix3, Vector3};
 
-use super::super::angles::{trade_into, wrap};
+use super::super::angles::{trade_into, wrap, wrap_three};
 use super::super::subproblems::{harmonic, mat_vec, perpendicular, rotate, vector, Harmonic};
 use super::sink::{Bounds, Sink};
 use super::steps::{
@@ -607,9 +607,26 @@ impl Parallel {
                 // m = R_allᵀ R1 n with R_all = R · R_Mᵀ.
                 let normal1 = rotate(&shoulder.axis, c1, s1, &vector(&wrist.normal));
                 let m = mat_vec(&self.tool_rotation, &(rotation.transpose() * normal1));
-                for q5 in &fifths[..n5] {
-                    let mut q6 = wrist.sixth(&m, q5, seed[5]);
-                    let (mut spin, mut x) = self.placed(rotation, &u1, q1, q5, &q6);
+                // Joint 6 and the spin of the first joint-5 solution, where joint 6 is determined.
+                let mut first = None;
+                for (i5, q5) in fifths[..n5].iter().enumerate() {
+                    let (mut q6, mut spin, mut x) = match first {
+                        // An orthogonal wrist's second joint-5 solution is the first flipped
+                        // (2φ − q5): joint 6 and the spin half a turn on, no second solve.
+                        Some((q6, spin)) if wrist.orthogonal => {
+                            let spin = Angle::half_turn(spin);
+                            (Angle::half_turn(q6), spin, self.point_for(&u1, &spin))
+                        }
+                        _ => {
+                            let solved = wrist.solved_sixth(&m, q5);
+                            let q6 = solved.unwrap_or_else(|| Angle::kept(seed[5]));
+                            let (spin, x) = self.placed(rotation, &u1, q1, q5, &q6);
+                            if i5 == 0 && solved.is_some() {
+                                first = Some((q6, spin));
+                            }
+                            (q6, spin, x)
+                        }
+                    };
                     let mut elbows = [ElbowBranch {
                         q2: *q1,
                         q3: *q1,
@@ -632,29 +649,36 @@ impl Parallel {
                     if n == 0 {
                         // Out of reach by little: perhaps the rounding of joint 1 (polished),
                         // which a nearly free joint 6 amplifies.
-                        let clamp = if wrist.free_sign(q5).is_some() {
-                            super::NEARLY_FREE_WRIST_ELBOW_CLAMP
-                        } else {
-                            super::ELBOW_CLAMP
-                        };
-                        n = self.elbow.solve_clamped(&x, seed[1], clamp, &mut elbows);
+                        let nearly_free = (super::NEARLY_FREE_WRIST_ELBOW_CLAMP, || {
+                            wrist.free_sign(q5).is_some()
+                        });
+                        n = self.elbow.solve_clamped(
+                            &x,
+                            seed[1],
+                            super::ELBOW_CLAMP,
+                            nearly_free,
+                            &mut elbows,
+                        );
                         clamped = n > 0;
                     }
                     let (st, ct) = spin.sin_cos;
                     for e in &elbows[..n] {
-                        // q4 = ±(q2 + q3 + q4 − (q2 ± q3)).
+                        // q4 = ±(q2 + q3 + q4 − (q2 ± q3)); its value from the others' (no
+                        // atan2: the three are in (−π, π], so one or two turns wrap it).
                         let (cs, ss) = e.sum;
                         let c4 = ct * cs + st * ss;
                         let s4 = self.sign4 * (st * cs - ct * ss);
+                        let difference = spin.value - e.q2.value - self.sign3 * e.q3.value;
                         let q4 = Angle {
-                            value: crate::arctan::atan2(s4, c4),
+                            value: wrap_three(self.sign4 * difference),
                             sin_cos: (s4, c4),
                         };
                         let q = [*q1, e.q2, e.q3, q4, *q5, q6];
                         if pass == 0 {
-                            if bounds.within(&q[..3]) && clamped {
+                            let within = bounds.within(&q[..3]);
+                            if within && clamped {
                                 sink.push_clamped(&q);
-                            } else if bounds.within(&q[..3]) {
+                            } else if within {
                                 sink.push(bounds, &q);
                             } else {
                                 blocked = true;
@@ -696,11 +720,16 @@ impl Parallel {
         let y = rotation * mat_vec(&self.tool_rotation_transposed, &y);
         let y = rotate(&shoulder.axis, c1, -s1, &y);
         let spin = wrist.spin_of(&y);
+        (spin, self.point_for(u1, &spin))
+    }
+
+    /// The point Q of axis 4 the elbow must place at `spin` (as for [`placed`](Self::placed)).
+    #[inline(always)]
+    fn point_for(&self, u1: &Vector3<f64>, spin: &Angle) -> Vector3<f64> {
         let (st, ct) = spin.sin_cos;
         // Q = W − R1 R234 (W0 − Q0), with joint 1 undone, relative to p2.
-        let x = u1 + (vector(&shoulder.point) - vector(&self.point2))
-            - rotate(&wrist.normal, ct, st, &vector(&self.offset));
-        (spin, x)
+        u1 + (vector(&self.shoulder.point) - vector(&self.point2))
+            - rotate(&self.wrist.normal, ct, st, &vector(&self.offset))
     }
 
     /// Where joint 6 is free or nearly free at `q5` (see [`WRIST_NEARLY_FREE_SINE`]) and `q6`

@@ -303,15 +303,29 @@ where
     #[inline(always)]
     fn push_with(&mut self, bounds: Bounds<'_>, values: &[Angle; 6], clamped: bool) {
         let (mut q, mut sin_cos) = bounds.description_order(values);
+        // One per branch, each joint already its value nearest 0 (the common case: the steps
+        // return values in (−π, π]): no equivalents to enumerate.
+        let nearest = |j: usize, value: f64| bounds.plan.ranges[j].is_nearest_zero(value);
+        let mut direct = bounds.mode == Mode::Branches
+            && nearest(0, q[0])
+            && nearest(1, q[1])
+            && nearest(2, q[2])
+            && nearest(3, q[3])
+            && nearest(4, q[4])
+            && nearest(5, q[5]);
         // Joint by joint with literal indices (see `inside`).
-        let mut ranges = [
-            bounds.range(0, q[0]),
-            bounds.range(1, q[1]),
-            bounds.range(2, q[2]),
-            bounds.range(3, q[3]),
-            bounds.range(4, q[4]),
-            bounds.range(5, q[5]),
-        ];
+        let mut ranges = if direct {
+            [(0.0, 1); 6]
+        } else {
+            [
+                bounds.range(0, q[0]),
+                bounds.range(1, q[1]),
+                bounds.range(2, q[2]),
+                bounds.range(3, q[3]),
+                bounds.range(4, q[4]),
+                bounds.range(5, q[5]),
+            ]
+        };
         if ranges[0].1 == 0
             || ranges[1].1 == 0
             || ranges[2].1 == 0
@@ -345,10 +359,16 @@ where
                 if clamped && !polished {
                     return;
                 }
+                // The polish moved the joints and worked their ranges out.
+                direct &= !polished;
             }
         }
         let joint_ranges = &bounds.plan.ranges;
         let v = |joint: usize, k: usize| joint_ranges[joint].equivalent(ranges[joint].0, k);
+        if direct {
+            self.out.push(q);
+            return;
+        }
         if bounds.mode == Mode::Branches {
             // The equivalent nearest 0 of each joint.
             let nearest = |joint: usize| {

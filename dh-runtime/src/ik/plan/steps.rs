@@ -3,7 +3,7 @@
 
 use nalgebra::Vector3;
 
-use super::super::angles::wrap;
+use super::super::angles::{wrap, wrap_three};
 use super::super::failures::Failures;
 use super::super::subproblems::{
     angle_of, dot, harmonic, harmonic_with_sigma, perpendicular, planar_rotation,
@@ -83,7 +83,7 @@ impl Angle {
 
     /// Half a turn further, in (−π, π].
     #[inline(always)]
-    fn half_turn(self) -> Self {
+    pub(super) fn half_turn(self) -> Self {
         let (s, c) = self.sin_cos;
         Angle {
             value: half_turn(self.value),
@@ -296,22 +296,27 @@ impl Elbow {
 
 impl Elbow {
     /// Where the point at `x` (as for [`solve`](Self::solve)) lies beyond the elbow's reach by
-    /// at most `clamp` ([`ELBOW_CLAMP`], [`NEARLY_FREE_WRIST_ELBOW_CLAMP`]): the elbow solutions
-    /// with it pulled onto the edge of the reach (one stretched or folded elbow), which the
-    /// caller polishes; 0 elsewhere.
+    /// at most `clamp` ([`ELBOW_CLAMP`]), or by at most `wider.0`
+    /// ([`NEARLY_FREE_WRIST_ELBOW_CLAMP`]) where `wider.1` says so (asked only for such a
+    /// point: it is not free): the elbow solutions with it pulled onto the edge of the reach (one
+    /// stretched or folded elbow), which the caller polishes; 0 elsewhere.
     #[cold]
     pub fn solve_clamped(
         &self,
         x: &Vector3<f64>,
         seed2: f64,
         clamp: f64,
+        wider: (f64, impl FnOnce() -> bool),
         out: &mut [ElbowBranch; 2],
     ) -> usize {
         let across = perpendicular(&self.axis2, x);
         let distance = math::sqrt(across.norm_squared());
         let (near, far) = self.reach;
         let edge = if distance > far { far } else { near };
-        if !((distance - edge).abs() <= clamp && distance > 0.0) {
+        let beyond = (distance - edge).abs();
+        // NaN-failing, as the test below.
+        let within = beyond <= clamp || (beyond <= wider.0 && (wider.1)());
+        if !(within && distance > 0.0) {
             return 0;
         }
         let pulled = x - across + across * (edge / distance);
@@ -1166,6 +1171,8 @@ pub struct ParallelWrist {
     pub spin: [f64; 3],
     /// n × v.
     pub spin_turned: [f64; 3],
+    /// 2 atan2(B, A): the joint-5 pair is φ ± β, so the second is 2φ − the first.
+    pub twice_phase: f64,
 }
 
 impl ParallelWrist {
@@ -1187,7 +1194,11 @@ impl ParallelWrist {
         match solutions {
             Harmonic::Two([(c0, s0), (c1, s1)]) => {
                 out[0] = Angle::from_cos_sin(c0, s0);
-                out[1] = Angle::from_cos_sin(c1, s1);
+                // 2φ ∈ [−2π, 2π] and q5 ∈ [−π, π]: at most two exact steps of 2π wrap it.
+                out[1] = Angle {
+                    value: wrap_three(self.twice_phase - out[0].value),
+                    sin_cos: (s1, c1),
+                };
                 2
             }
             Harmonic::One((c, s)) => {
@@ -1206,17 +1217,21 @@ impl ParallelWrist {
     /// [`WRIST_FREE_SINE`]).
     #[inline(always)]
     pub fn sixth(&self, m: &Vector3<f64>, q5: &Angle, seed6: f64) -> Angle {
+        self.solved_sixth(m, q5)
+            .unwrap_or_else(|| Angle::kept(seed6))
+    }
+
+    /// [`sixth`](Self::sixth) where joint 6 is determined; `None` where it keeps its seed.
+    #[inline(always)]
+    pub fn solved_sixth(&self, m: &Vector3<f64>, q5: &Angle) -> Option<Angle> {
         let goal = self.goal(q5);
         if perpendicular(&self.axis6, &goal).norm_squared() < WRIST_FREE_SINE * WRIST_FREE_SINE {
-            return Angle::kept(seed6);
+            return None;
         }
-        match angle_of(planar_rotation(&self.axis6, m, &goal)) {
-            Some((value, c, s)) => Angle {
-                value,
-                sin_cos: (s, c),
-            },
-            None => Angle::kept(seed6),
-        }
+        angle_of(planar_rotation(&self.axis6, m, &goal)).map(|(value, c, s)| Angle {
+            value,
+            sin_cos: (s, c),
+        })
     }
 
     /// R5ᵀ n: where axis 6 must point for the parallel axes to be straight.
