@@ -100,7 +100,7 @@ pub fn emit(
                 pose: &::dh_runtime::nalgebra::Isometry3<f64>,
                 free: f64,
             ) -> ::core::result::Result<Self::Solutions, ::dh_runtime::IkError> {
-                Self::inverse_at_set(pose, free, ::dh_runtime::__private::Mode::Every)
+                Self::inverse_at_set::<_, true>(pose, free)
             }
 
             /// The arm angle of `q`, in (−π, π].

@@ -90,15 +90,23 @@ pub fn emit(plan: &Plan, most: usize, ident: &syn::Ident, sin_cos_forward: bool)
                 )
             }
 
-            /// Every solution (or one per branch) of `pose` in a new set, built in place inside
-            /// the result so that it is never copied on return.
+            /// Every solution (`EVERY`) or one per branch of `pose` in a new set, built in place
+            /// inside the result so that it is never copied on return. The mode is a const
+            /// parameter: the closure that fills the set is a function of its own, and a mode
+            /// it captured would be tested at run time on every branch.
             #[inline(always)]
-            fn inverse_set<const C: usize>(
+            fn inverse_set<const C: usize, const EVERY: bool>(
                 pose: &::dh_runtime::nalgebra::Isometry3<f64>,
                 seed: &[f64; 6],
-                mode: ::dh_runtime::__private::Mode,
             ) -> ::core::result::Result<::dh_runtime::Solutions<6, C>, ::dh_runtime::IkError> {
-                ::dh_runtime::__private::filled_in_place(|solutions| Self::inverse_into(pose, seed, mode, solutions))
+                ::dh_runtime::__private::filled_in_place(|solutions| {
+                    let mode = if EVERY {
+                        ::dh_runtime::__private::Mode::Every
+                    } else {
+                        ::dh_runtime::__private::Mode::Branches
+                    };
+                    Self::inverse_into(pose, seed, mode, solutions)
+                })
             }
 
             /// The solution nearest to `current` by the weighted squared joint distance
@@ -160,7 +168,7 @@ pub fn emit(plan: &Plan, most: usize, ident: &syn::Ident, sin_cos_forward: bool)
                 &self,
                 pose: &::dh_runtime::nalgebra::Isometry3<f64>,
             ) -> ::core::result::Result<Self::Solutions, ::dh_runtime::IkError> {
-                Self::inverse_set(pose, &[0.0; 6], ::dh_runtime::__private::Mode::Every)
+                Self::inverse_set::<_, true>(pose, &[0.0; 6])
             }
 
             /// One solution per configuration branch, each joint the 2π-equivalent nearest 0
@@ -170,7 +178,7 @@ pub fn emit(plan: &Plan, most: usize, ident: &syn::Ident, sin_cos_forward: bool)
                 &self,
                 pose: &::dh_runtime::nalgebra::Isometry3<f64>,
             ) -> ::core::result::Result<Self::Branches, ::dh_runtime::IkError> {
-                Self::inverse_set(pose, &[0.0; 6], ::dh_runtime::__private::Mode::Branches)
+                Self::inverse_set::<_, false>(pose, &[0.0; 6])
             }
 
             /// The solution nearest to `current` (every joint weighted 1); see

@@ -43,15 +43,23 @@ pub fn solver_at(
             )
         }
 
-        /// [`inverse_at_into`](Self::inverse_at_into) into a new set, built in place inside
-        /// the result so that it is never copied on return.
+        /// [`inverse_at_into`](Self::inverse_at_into) (every solution, `EVERY`, or one per
+        /// branch) into a new set, built in place inside the result so that it is never copied
+        /// on return. The mode is a const parameter: the closure that fills the set is a
+        /// function of its own, and a mode it captured would be tested at run time.
         #[inline(always)]
-        fn inverse_at_set<const C: usize>(
+        fn inverse_at_set<const C: usize, const EVERY: bool>(
             pose: &::dh_runtime::nalgebra::Isometry3<f64>,
             free: f64,
-            mode: ::dh_runtime::__private::Mode,
         ) -> ::core::result::Result<::dh_runtime::Solutions<7, C>, ::dh_runtime::IkError> {
-            ::dh_runtime::__private::filled_in_place(|solutions| Self::inverse_at_into(pose, free, &[0.0; 7], mode, solutions))
+            ::dh_runtime::__private::filled_in_place(|solutions| {
+                let mode = if EVERY {
+                    ::dh_runtime::__private::Mode::Every
+                } else {
+                    ::dh_runtime::__private::Mode::Branches
+                };
+                Self::inverse_at_into(pose, free, &[0.0; 7], mode, solutions)
+            })
         }
     }
 }
@@ -71,7 +79,7 @@ pub fn at_reference(most: usize, reference: &TokenStream, doc_inverse: &str) -> 
             &self,
             pose: &::dh_runtime::nalgebra::Isometry3<f64>,
         ) -> ::core::result::Result<Self::Solutions, ::dh_runtime::IkError> {
-            Self::inverse_at_set(pose, #reference, ::dh_runtime::__private::Mode::Every)
+            Self::inverse_at_set::<_, true>(pose, #reference)
         }
 
         /// One solution per configuration branch with the free parameter at its reference
@@ -81,7 +89,7 @@ pub fn at_reference(most: usize, reference: &TokenStream, doc_inverse: &str) -> 
             &self,
             pose: &::dh_runtime::nalgebra::Isometry3<f64>,
         ) -> ::core::result::Result<Self::Branches, ::dh_runtime::IkError> {
-            Self::inverse_at_set(pose, #reference, ::dh_runtime::__private::Mode::Branches)
+            Self::inverse_at_set::<_, false>(pose, #reference)
         }
     }
 }
