@@ -253,15 +253,8 @@ impl Elbow {
             let q3 = if elbow == 0 {
                 arctan::atan2(s3, c3)
             } else {
-                // 2φ ∈ (−2π, 2π] and q3 ∈ (−π, π]: one exact step of 2π wraps it.
-                let q3 = self.twice_phase - first_q3;
-                if q3 > core::f64::consts::PI {
-                    q3 - core::f64::consts::TAU
-                } else if q3 <= -core::f64::consts::PI {
-                    q3 + core::f64::consts::TAU
-                } else {
-                    q3
-                }
+                // 2φ ∈ (−2π, 2π] and q3 ∈ [−π, π]: exact steps of 2π wrap it.
+                wrap_three(self.twice_phase - first_q3)
             };
             first_q3 = q3;
             // Joint 2: turn the elbow's point onto the target about axis 2.
