@@ -363,12 +363,12 @@ where
                 direct &= !polished;
             }
         }
-        let joint_ranges = &bounds.plan.ranges;
-        let v = |joint: usize, k: usize| joint_ranges[joint].equivalent(ranges[joint].0, k);
         if direct {
             self.out.push(q);
             return;
         }
+        let joint_ranges = &bounds.plan.ranges;
+        let v = |joint: usize, k: usize| joint_ranges[joint].equivalent(ranges[joint].0, k);
         if bounds.mode == Mode::Branches {
             // The equivalent nearest 0 of each joint.
             let nearest = |joint: usize| {
