@@ -4,12 +4,13 @@
 //! - [`from_position_rpy`]: position plus roll, pitch, yaw with R = Rz(yaw)·Ry(pitch)·Rx(roll), the
 //!   write-up's convention (its R_total = R_yaw·R_pitch·R_roll·R_Z·R_Y without the gripper correction);
 //! - [`to_rpy`] and [`to_position_quaternion`], their inverses;
-//! - [`validate`], which every inverse-kinematics solver calls first;
+//! - [`validate`], which every inverse-kinematics solver calls first, and [`validated_rotation`],
+//!   the rotation matrix the closed forms solve for;
 //! - [`pose_error`], the distance between two poses used by every check.
 
 use alloc::format;
 
-use nalgebra::{Isometry3, Quaternion, Rotation3, Translation3, UnitQuaternion, Vector3};
+use nalgebra::{Isometry3, Matrix3, Quaternion, Rotation3, Translation3, UnitQuaternion, Vector3};
 
 use crate::{math, IkError};
 
@@ -144,6 +145,42 @@ pub fn validate(pose: &Isometry3<f64>) -> Result<(), IkError> {
         });
     }
     Ok(())
+}
+
+/// [`validate`], then the rotation matrix of `pose` with its quaternion normalised: what the
+/// closed-form solvers solve for. A quaternion [`validate`] accepts may be off unit by up to
+/// [`ROTATION_TOLERANCE`]; read as unit, its matrix is off orthonormal by twice that, which the
+/// tool's length turns into a miss of the position (a Panda's flange 1e-9 off unit put the wrist
+/// 4e-10 m off); normalised, a solution reproduces the position exactly and the rotation to rounding.
+///
+/// ```
+/// use dh_runtime::nalgebra::{Isometry3, Quaternion, Translation3, UnitQuaternion, Vector3};
+/// use dh_runtime::pose::validated_rotation;
+/// let off_unit = UnitQuaternion::new_unchecked(Quaternion::new(1.0 + 5e-10, 0.0, 0.0, 0.0));
+/// let rotation = validated_rotation(&Isometry3::from_parts(Translation3::identity(), off_unit));
+/// let x = rotation.unwrap() * Vector3::x();
+/// assert!((x.norm() - 1.0).abs() < 1e-15);
+/// ```
+pub fn validated_rotation(pose: &Isometry3<f64>) -> Result<Matrix3<f64>, IkError> {
+    validate(pose)?;
+    let q = pose.rotation.quaternion();
+    // One division, then the unit formula: R = I + 2 w [v]x + 2 [v]x², with 2/|q|² for 2.
+    let two = 2.0 / q.norm_squared();
+    let (w, x, y, z) = (q.w, q.i, q.j, q.k);
+    let (xx, yy, zz) = (x * x * two, y * y * two, z * z * two);
+    let (xy, xz, yz) = (x * y * two, x * z * two, y * z * two);
+    let (wx, wy, wz) = (w * x * two, w * y * two, w * z * two);
+    Ok(Matrix3::new(
+        1.0 - yy - zz,
+        xy - wz,
+        xz + wy,
+        xy + wz,
+        1.0 - xx - zz,
+        yz - wx,
+        xz - wy,
+        yz + wx,
+        1.0 - xx - yy,
+    ))
 }
 
 /// The distance between two poses: (position difference in metres, rotation angle in radians of the

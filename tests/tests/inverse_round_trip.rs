@@ -107,3 +107,71 @@ fn twist_signs_flipped_arm_round_trip() {
     let report = round_trip(&runtime(&description), &description, 5_000, 7);
     eprintln!("M-20iA mirrored: {report:?}");
 }
+
+/// A rotation whose quaternion is off unit by up to what `validate` accepts (1e-9): the closed
+/// forms solve for its normalised rotation, so every solution reproduces the pose to rounding
+/// (read as unit, the rotation matrix is off orthonormal by twice the deviation, and the tool's
+/// length turned that into misses of 4e-10 m: a Panda fuzz input), and the source is as near
+/// as from the unit quaternion; for every built-in closed-form robot, a 7-joint arm at the
+/// source's own free parameter.
+#[test]
+fn every_closed_form_solves_a_quaternion_off_unit_within_the_accepted_tolerance() {
+    use dh_runtime::nalgebra::{Isometry3, UnitQuaternion};
+    use dh_runtime::pose::ROTATION_TOLERANCE;
+    use dh_runtime::IkMode;
+    let mut rng = dh_runtime::rng::SplitMix64::new(4_210);
+    for robot in robots::registry::builtin() {
+        let description = robot.description();
+        if description.ik != IkMode::Closed {
+            continue;
+        }
+        for i in 0..2_000 {
+            let q: Vec<f64> = description
+                .joints
+                .iter()
+                .map(|joint| {
+                    let limits = joint.limits.expect("built-in closed forms have limits");
+                    rng.uniform(limits.lower, limits.upper)
+                })
+                .collect();
+            let exact = robot.forward(&q).unwrap();
+            let off = [-0.99, 0.99, rng.uniform(-0.99, 0.99)][i % 3] * ROTATION_TOLERANCE;
+            let pose = Isometry3::from_parts(
+                exact.translation,
+                UnitQuaternion::new_unchecked(exact.rotation.into_inner() * (1.0 + off)),
+            );
+            // The source's distance to the nearest solution of `pose` (near a singularity the
+            // pose fixes some joints only to rounding over its conditioning, either way).
+            let nearest = |pose: &Isometry3<f64>| {
+                let solutions = match robot.free_of(&q) {
+                    Some(free) => robot.inverse_at(pose, free),
+                    None => robot.inverse(pose),
+                }
+                .unwrap_or_else(|e| panic!("{} {q:?}: {e}", robot.name()));
+                let mut nearest = f64::INFINITY;
+                for solution in &solutions {
+                    let reached = robot.forward(solution).unwrap();
+                    let (position, angle) = dh_runtime::pose::pose_error(&reached, pose);
+                    assert!(
+                        position < 1e-12 && angle < 1e-12,
+                        "{} {q:?} off unit by {off:e} -> {solution:?}: {position:e} m, {angle:e} rad",
+                        robot.name()
+                    );
+                    let distance = q
+                        .iter()
+                        .zip(solution)
+                        .map(|(a, b)| (a - b).abs())
+                        .fold(0.0, f64::max);
+                    nearest = nearest.min(distance);
+                }
+                nearest
+            };
+            let (off_unit, unit) = (nearest(&pose), nearest(&exact));
+            assert!(
+                off_unit <= unit.max(1e-10) * 10.0,
+                "{} {q:?} off unit by {off:e}: the source {off_unit:e} away ({unit:e} from unit)",
+                robot.name()
+            );
+        }
+    }
+}

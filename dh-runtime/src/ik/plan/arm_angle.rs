@@ -284,13 +284,12 @@ impl ArmAngle {
         verify: impl Verify7,
         name: impl Fn(usize) -> Cow<'static, str>,
     ) -> Result<(), IkError> {
-        crate::pose::validate(pose)?;
+        let rotation_target = crate::pose::validated_rotation(pose)?;
         if !psi.is_finite() || !seed.iter().all(|x| x.is_finite()) {
             return Err(IkError::InvalidJoints {
                 reason: Cow::Borrowed("the arm angle or the seed is not finite"),
             });
         }
-        let rotation_target = pose.rotation.to_rotation_matrix().into_inner();
         let translation = pose.translation.vector;
         let d =
             rotation_target * vector(&self.wrist_in_tool) + translation - vector(&self.shoulder);

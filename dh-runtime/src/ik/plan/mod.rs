@@ -150,8 +150,7 @@ impl Plan {
         verify: impl Verify,
         name: impl Fn(usize) -> Cow<'static, str>,
     ) -> Result<(), IkError> {
-        crate::pose::validate(pose)?;
-        let rotation = pose.rotation.to_rotation_matrix().into_inner();
+        let rotation = crate::pose::validated_rotation(pose)?;
         let translation = pose.translation.vector;
         self.solve_matrix_into(
             &rotation,

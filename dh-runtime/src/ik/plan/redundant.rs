@@ -148,7 +148,7 @@ impl Redundant {
         verify: impl Verify7,
         name: impl Fn(usize) -> Cow<'static, str>,
     ) -> Result<(), IkError> {
-        crate::pose::validate(pose)?;
+        let rotation = crate::pose::validated_rotation(pose)?;
         let held = self.held_index();
         if !free.is_finite() {
             return Err(IkError::InvalidJoints {
@@ -166,7 +166,6 @@ impl Redundant {
                 });
             }
         }
-        let rotation = pose.rotation.to_rotation_matrix().into_inner();
         let translation = pose.translation.vector;
         let held_sin_cos = trig::sin_cos(free);
         // X(−v): the held joint's motion undone.
