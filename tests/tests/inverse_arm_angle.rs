@@ -508,3 +508,51 @@ fn near_the_stretched_elbow_a_joint_the_followers_push_beyond_its_limit_is_held(
         seven::assert_solved_at_own_parameter(&Arm, description(), &source);
     }
 }
+
+/// Near the stretched elbow (q4 3e-8 to 3e-7 off) and near the shoulder's singularity (q2 1e-4
+/// to 3e-3 off) with joint 1 exactly at its limit, joint 6 at its own in half the sources: the
+/// distance fixes the elbow only to √(rounding) there and joint 1 divides the upper arm's
+/// direction by sin q2, so joint 1 comes out up to some 1e-6 beyond its limit (the fuzz inputs
+/// `fuzz_regressions/inverse/iiwa14_arm_angle_inverse_at_stretched_elbow_near_*_at_their_limits_no_solution`
+/// and `..._joint_1_at_its_limit_no_solution`), past the arm angle's old first window of 1e-7.
+/// The followers now hold the arm angle beside the pose and the window is 1e-5: every source is
+/// solved at its own arm angle, each solution within the limits, reproducing the pose within
+/// 1e-10 and at the arm angle asked for within 1e-9 / |q2| (see below).
+#[test]
+fn near_the_stretched_elbow_and_the_shoulder_singularity_joint_1_at_its_limit_is_held_on_the_arm_angle(
+) {
+    let limit = |j: usize| description().joints[j].limits.unwrap();
+    let elbows = [3e-8, 1e-7, 3e-7];
+    let seconds = [1e-4, 1e-3, 3e-3];
+    let mut rng = SplitMix64::new(2414);
+    for k in 0..2_000 {
+        let mut source = random_joints(&mut rng);
+        let side = |bit: usize| if k >> bit & 1 == 0 { 1.0 } else { -1.0 };
+        source[3] = side(0) * elbows[k / 16 % elbows.len()];
+        source[1] = side(1) * seconds[k / 48 % seconds.len()];
+        let at = |joint: usize, bit: usize| {
+            if side(bit) > 0.0 {
+                limit(joint).upper
+            } else {
+                limit(joint).lower
+            }
+        };
+        source[0] = at(0, 2);
+        if k >> 3 & 1 == 0 {
+            source[5] = at(5, 2);
+        }
+        seven::assert_solved_at_own_parameter(&Arm, description(), &source);
+        // With the elbow stretched the shoulder–wrist line lies about |q2| off joint 1's axis,
+        // where the arm angle's reference plane is undefined: the pose fixes the arm angle only
+        // to 1e-9 over that.
+        let psi = Arm.free_of(&source);
+        let pose = Arm.forward(&source);
+        for q in Arm.inverse_at(&pose, psi).unwrap().iter() {
+            assert!(
+                wrap(Arm.free_of(q) - psi).abs() <= 1e-9 / source[1].abs(),
+                "{source:?}: {q:?} has arm angle {}, not {psi}",
+                Arm.free_of(q)
+            );
+        }
+    }
+}

@@ -28,13 +28,13 @@ use alloc::borrow::Cow;
 
 use nalgebra::{Isometry3, Matrix3, SMatrix, Vector3};
 
-use super::super::angles::{equivalent, equivalent_range, nearest_outside, trade_into};
+use super::super::angles::{equivalent, equivalent_range, nearest_outside, trade_into, wrap};
 use super::super::failures::Failures;
 use super::super::subproblems::{
     dot, harmonic, perpendicular, planar_rotation, planar_rotation_from, rotate, scale, vector,
     Harmonic,
 };
-use super::refine::Goal;
+use super::refine::{Goal, OffFree};
 use super::steps::WRIST_NEARLY_FREE_SINE;
 use super::{Mode, Verify7, SNAPPED_TOLERANCE, VERIFY_ANGLE_TOLERANCE, VERIFY_POSITION_TOLERANCE};
 use crate::{arctan, math, trig, IkError, Limits, Solutions};
@@ -316,6 +316,8 @@ impl ArmAngle {
         let limits = self.pairs();
         let mut failures = Failures::default();
         let before = out.len();
+        // Held beside the pose where a branch's joints move onto their limits (cold path).
+        let off_arm_angle = |q: &[f64; 7]| wrap(self.free_of(q) - psi);
         for &elbow in &elbows[..elbow_count] {
             let v = self.upper_and_forearm(elbow);
             let shoulder = turn * self.reference(&v, &d)?;
@@ -371,6 +373,7 @@ impl ArmAngle {
                         out,
                         &verify,
                         (&rotation_target, &translation),
+                        &off_arm_angle,
                         &mut failures,
                     );
                 }
@@ -477,6 +480,7 @@ fn push<const C: usize>(
     out: &mut Solutions<7, C>,
     verify: &impl Verify7,
     (rotation, translation): (&Matrix3<f64>, &Vector3<f64>),
+    off_arm_angle: &OffFree<'_, 7>,
     failures: &mut Failures,
 ) {
     let mut q: [f64; 7] = core::array::from_fn(|j| arctan::atan2(sin_cos[j].0, sin_cos[j].1));
@@ -502,6 +506,7 @@ fn push<const C: usize>(
             limits,
             verify,
             (rotation, translation),
+            off_arm_angle,
         ) {
             q = original;
         }
@@ -532,6 +537,7 @@ fn push<const C: usize>(
                 limits,
                 verify,
                 (rotation, translation),
+                off_arm_angle,
             ) {
                 q = polished;
             } else if traded {
@@ -579,18 +585,14 @@ fn push<const C: usize>(
     }
 }
 
-/// How far beyond a limit the arm angle's solver moves a joint onto it: √(rounding), as the
-/// 6-joint plans' [`LIMIT_SNAP`](super::LIMIT_SNAP) was before it widened. Its followers move all
-/// seven joints, the arm angle with them, so a wider move would return solutions off the arm angle
-/// asked for.
-const ARM_ANGLE_LIMIT_SNAP: f64 = 1e-7;
-
-/// How far beyond a limit the arm angle's solver holds a joint that the followers of a held one
-/// pushed beyond it ([`Goal::hold_on_limits`]): their move is the held joint's over a lever arm
-/// (joint 5 came out 1.4e-7 to 5e-6 beyond its limit when joint 6 was held on its own, the elbow
-/// 1e-6 to 2e-6 off stretched), a least-squares move across the self-motion, which the round
-/// trip's 1e-12 still holds at this width (unlike a first window of 1e-5, see above).
-const ARM_ANGLE_PUSHED_SNAP: f64 = 1e-5;
+/// How far beyond a limit the arm angle's solver moves a joint onto it, and holds one that the
+/// followers of a held joint pushed beyond its own ([`Goal::hold_on_limits`]). Near the stretched
+/// elbow with the shoulder near its singularity, a joint exactly at its limit comes out up to
+/// some 1e-6 beyond it (the distance fixes the elbow only to √(rounding), and joint 1 divides
+/// the upper arm's direction by sin q2 ≈ 1e-3); the followers hold the arm angle beside the pose
+/// (the goal's `free`), so a branch that lies truly beyond a limit finds no followers there and
+/// stays blocked (without that row they moved along the self-motion, off the arm angle asked for).
+const ARM_ANGLE_LIMIT_SNAP: f64 = 1e-5;
 
 /// Where the axis `turned` (the axis of joint 3 or 7 as the two joints before it must place it)
 /// nearly lines up with `axis` (joint 1's or 5's; [`WRIST_NEARLY_FREE_SINE`]): the sign of the
@@ -665,6 +667,7 @@ fn snap_onto_limits(
     limits: &[Option<(f64, f64)>; 7],
     verify: &impl Verify7,
     (rotation, translation): (&Matrix3<f64>, &Vector3<f64>),
+    off_arm_angle: &OffFree<'_, 7>,
 ) -> bool {
     let beyond = |j: usize, value: f64| {
         let (lower, upper) = limits[j]?;
@@ -679,9 +682,10 @@ fn snap_onto_limits(
         rotation,
         translation,
         prismatic: &[false; 7],
+        free: Some(off_arm_angle),
     };
     goal.hold_on_limits(
-        (ARM_ANGLE_LIMIT_SNAP, ARM_ANGLE_PUSHED_SNAP),
+        ARM_ANGLE_LIMIT_SNAP,
         beyond,
         |q, sin_cos| miss(verify, (rotation, translation), q, sin_cos),
         SNAPPED_TOLERANCE * SNAPPED_TOLERANCE,

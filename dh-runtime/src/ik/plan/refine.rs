@@ -4,7 +4,7 @@
 //! plan were solved for that value, so moving it alone onto the limit misses the pose by its lever
 //! arm times the move. The other joints follow it here; nothing allocates (cold path).
 
-use nalgebra::{Matrix3, SMatrix, Vector3, Vector6};
+use nalgebra::{Matrix3, SMatrix, SVector, Vector3, Vector6};
 
 use crate::trig;
 
@@ -21,9 +21,19 @@ const STEP: f64 = 1e-6;
 /// well-conditioned step.
 const DAMPING: f64 = 1e-14;
 
+/// The weight of a held free parameter's error (radians) beside the pose's (metres and
+/// radians): near the stretched elbow with the shoulder near its singularity the arm angle turns
+/// by 1 / sin q2 per radian of the joints, and at weight 1 its row swamped the normal equations
+/// (the steps stalled 1e-10 off the pose); a hundredth leaves the pose's rows in charge while the
+/// steps still converge onto the asked value, which the acceptance measures unweighted.
+const FREE_WEIGHT: f64 = 1e-2;
+
+/// How far joints are off a held free parameter (see [`Goal::free`]).
+pub type OffFree<'a, const N: usize> = dyn Fn(&[f64; N]) -> f64 + 'a;
+
 /// What the steps aim at: the pose `(rotation, translation)` of the forward kinematics `verify`
-/// (of each joint's `(sin, cos)` and value), and which joints are prismatic (no `(sin, cos)` to
-/// move with their value).
+/// (of each joint's `(sin, cos)` and value), a free parameter to hold where one is asked for, and
+/// which joints are prismatic (no `(sin, cos)` to move with their value).
 pub struct Goal<'a, F, const N: usize> {
     /// Forward kinematics: rotation and translation of the joints' `(sin, cos)` and values.
     pub verify: &'a F,
@@ -33,6 +43,10 @@ pub struct Goal<'a, F, const N: usize> {
     pub translation: &'a Vector3<f64>,
     /// Which joints are prismatic.
     pub prismatic: &'a [bool; N],
+    /// How far the joints' free parameter is off the one asked for (radians), where the steps
+    /// must hold it: the arm angle of a 7-joint arm, whose seven joints the six errors of the
+    /// pose alone let move along the self-motion (the least move, which turns the arm angle).
+    pub free: Option<&'a OffFree<'a, N>>,
 }
 
 impl<F, const N: usize> Clone for Goal<'_, F, N> {
@@ -44,7 +58,7 @@ impl<F, const N: usize> Clone for Goal<'_, F, N> {
 impl<F, const N: usize> Copy for Goal<'_, F, N> {}
 
 /// Joint values, their `(sin, cos)`, and the pose error there.
-type Candidate<const N: usize> = ([f64; N], [(f64, f64); N], Vector6<f64>);
+type Candidate<const N: usize> = ([f64; N], [(f64, f64); N], SVector<f64, 7>);
 
 /// The pose error `[t* − t; ω]` of `(rotation, translation)` against the target, ω the small
 /// rotation vector of R*·Rᵀ (both in the base frame).
@@ -100,17 +114,13 @@ where
         q: &mut [f64; N],
         sin_cos: &mut [(f64, f64); N],
     ) -> bool {
-        let Goal {
-            verify,
-            rotation: target_rotation,
-            translation: target_translation,
-            prismatic,
-        } = *self;
-        let within = |e: &Vector6<f64>| {
+        let prismatic = self.prismatic;
+        let within = |e: &SVector<f64, 7>| {
             e.fixed_rows::<3>(0).norm_squared() <= tolerance2
                 && e.fixed_rows::<3>(3).norm_squared() <= tolerance2
+                && e[6] * e[6] <= FREE_WEIGHT * FREE_WEIGHT * tolerance2
         };
-        let mut e = error(verify(sin_cos, q), target_rotation, target_translation);
+        let mut e = self.errors(q, sin_cos);
         for _ in 0..STEPS {
             if within(&e) {
                 return true;
@@ -118,18 +128,14 @@ where
             if !e.iter().all(|v| v.is_finite()) {
                 return false;
             }
-            // The Jacobian of the error in the free joints (held columns stay zero), by central
+            // The Jacobian of the errors in the free joints (held columns stay zero), by central
             // differences: exact for an error quadratic in a joint, as it is across a singularity.
-            let mut jacobian = SMatrix::<f64, 6, N>::zeros();
+            let mut jacobian = SMatrix::<f64, 7, N>::zeros();
             for j in (0..N).filter(|&j| !held[j]) {
                 let at = |value: f64| {
                     let (mut moved, mut moved_sin_cos) = (*q, *sin_cos);
                     set(prismatic, j, value, &mut moved, &mut moved_sin_cos);
-                    error(
-                        verify(&moved_sin_cos, &moved),
-                        target_rotation,
-                        target_translation,
-                    )
+                    self.errors(&moved, &moved_sin_cos)
                 };
                 jacobian.set_column(j, &((at(q[j] + STEP) - at(q[j] - STEP)) / (2.0 * STEP)));
             }
@@ -162,11 +168,7 @@ where
                         &mut moved_sin_cos,
                     );
                 }
-                let moved_error = error(
-                    verify(&moved_sin_cos, &moved),
-                    target_rotation,
-                    target_translation,
-                );
+                let moved_error = self.errors(&moved, &moved_sin_cos);
                 let lower = best
                     .as_ref()
                     .map_or(e.norm_squared(), |(_, _, b)| b.norm_squared());
@@ -184,23 +186,31 @@ where
         within(&e)
     }
 
+    /// The pose's errors at `q` (see [`error`]) and, seventh, the free parameter's weighted by
+    /// [`FREE_WEIGHT`] (0 where none is held).
+    fn errors(&self, q: &[f64; N], sin_cos: &[(f64, f64); N]) -> SVector<f64, 7> {
+        let pose = error((self.verify)(sin_cos, q), self.rotation, self.translation);
+        let free = self.free.map_or(0.0, |off| FREE_WEIGHT * off(q));
+        SVector::<f64, 7>::from_fn(|r, _| if r < 6 { pose[r] } else { free })
+    }
+
     /// Moves each joint of `q` that lies beyond its limits (`beyond(j, value)`: how far, and the
-    /// limit; `None` within them) by at most `window.0` onto the limit and holds it there, the
+    /// limit; `None` within them) by at most `window` onto the limit and holds it there, the
     /// other joints following ([`follow_held_joints`](Self::follow_held_joints)) where the move
     /// alone misses the pose; a joint the followers push beyond its own limit, by at most
-    /// `window.1`, is held on it in turn and the rest follow again (at the 7-joint arms' stretched
-    /// elbow with joints 2 and 6 both at their limits, moving joint 2 onto its limit moves joint 6
-    /// off its own; their move over the held joint's lever arm can exceed the closed form's hair,
-    /// by 5e-6 against the arm angle's first window of 1e-7 with joints 5 and 6 at their limits).
+    /// `window` too, is held on it in turn and the rest follow again (at the 7-joint arms'
+    /// stretched elbow with joints 2 and 6 both at their limits, moving joint 2 onto its limit
+    /// moves joint 6 off its own, by up to 5e-6: their move over the held joint's lever arm).
     /// With no joint beyond its limits this polishes `q`. True when every joint ends within its
     /// limits and `miss` (the squared position and angle errors) is within `tolerance2`, the
-    /// followers aiming at a hundredth of it (so that a kept solution is not within it only by
-    /// this measure of the error); false with `q` partly moved where a joint lies beyond its
-    /// window or the followers do not reproduce the pose.
+    /// free parameter too where the goal holds one, the followers aiming at a hundredth of it
+    /// (so that a kept solution is not within it only by this measure of the error); false with
+    /// `q` partly moved where a joint lies beyond its window or the followers do not reproduce
+    /// the pose.
     #[cold]
     pub fn hold_on_limits(
         &self,
-        (window, pushed_window): (f64, f64),
+        window: f64,
         beyond: impl Fn(usize, f64) -> Option<(f64, f64)>,
         miss: impl Fn(&[f64; N], &[(f64, f64); N]) -> (f64, f64),
         tolerance2: f64,
@@ -208,10 +218,16 @@ where
         sin_cos: &mut [(f64, f64); N],
     ) -> bool {
         let aim2 = 0.01 * tolerance2;
+        // The pose by the caller's measure and the free parameter (where one is held) within a
+        // squared tolerance.
+        let on_goal = |q: &[f64; N], sin_cos: &[(f64, f64); N], tolerance2: f64| {
+            let (position2, angle2) = miss(q, sin_cos);
+            let off = self.free.map_or(0.0, |off| off(q));
+            position2 <= tolerance2 && angle2 <= tolerance2 && off * off <= tolerance2
+        };
         let mut held = [false; N];
         // Each round but the first holds at least one more joint: N + 1 rounds hold them all.
-        for round in 0..=N {
-            let window = if round == 0 { window } else { pushed_window };
+        for _ in 0..=N {
             for j in 0..N {
                 let Some((gap, limit)) = beyond(j, q[j]) else {
                     continue;
@@ -223,16 +239,14 @@ where
                 held[j] = true;
                 set(self.prismatic, j, limit, q, sin_cos);
             }
-            let (position2, angle2) = miss(q, sin_cos);
-            if position2 <= aim2 && angle2 <= aim2 {
+            if on_goal(q, sin_cos, aim2) {
                 return true;
             }
             let (mut followed, mut followed_sin_cos) = (*q, *sin_cos);
             self.follow_held_joints(&held, aim2, &mut followed, &mut followed_sin_cos);
-            let (followed2, followed_angle2) = miss(&followed, &followed_sin_cos);
-            if !(followed2 <= tolerance2 && followed_angle2 <= tolerance2) {
+            if !on_goal(&followed, &followed_sin_cos, tolerance2) {
                 // Kept unfollowed where that alone reproduces the pose.
-                return position2 <= tolerance2 && angle2 <= tolerance2;
+                return on_goal(q, sin_cos, tolerance2);
             }
             (*q, *sin_cos) = (followed, followed_sin_cos);
             if (0..N).all(|j| beyond(j, q[j]).is_none()) {

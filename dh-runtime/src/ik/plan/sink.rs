@@ -224,9 +224,10 @@ where
             rotation: &self.rotation,
             translation: &self.translation,
             prismatic: &bounds.plan.prismatic,
+            free: None,
         };
         goal.hold_on_limits(
-            (LIMIT_SNAP, LIMIT_SNAP),
+            LIMIT_SNAP,
             beyond,
             |q, sin_cos| self.miss(q, sin_cos),
             SNAPPED_TOLERANCE * SNAPPED_TOLERANCE,
