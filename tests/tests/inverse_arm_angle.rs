@@ -47,6 +47,16 @@ fn wrap(x: f64) -> f64 {
     dh_runtime::ik::angles::wrap(x)
 }
 
+/// Joint `joint`'s upper limit for a positive `side`, its lower one else.
+fn on_limit(joint: usize, side: f64) -> f64 {
+    let limits = description().joints[joint].limits.unwrap();
+    if side > 0.0 {
+        limits.upper
+    } else {
+        limits.lower
+    }
+}
+
 /// The unit direction of the self-motion at `q` (the null space of the 6×7 Jacobian), by
 /// cofactors. Independent of the solver.
 fn null_direction(q: &[f64; 7]) -> SMatrix<f64, 7, 1> {
@@ -431,18 +441,13 @@ fn the_singular_wrist_and_shoulder_trade_within_the_limits() {
 /// trade it back (the fuzz inputs `iiwa14_arm_angle_stretched_elbow_near_the_shoulder_singularity_*`).
 #[test]
 fn near_the_shoulder_singularity_joint_3_trades_onto_its_limit() {
-    let limits = description().joints[2].limits.unwrap();
     let mut rng = SplitMix64::new(2212);
     let seconds = [3e-5, 1e-4, 2.2e-4, 3e-4];
     for k in 0..2_000 {
         let mut source = random_joints(&mut rng);
         let side = |bit: usize| if k >> bit & 1 == 0 { 1.0 } else { -1.0 };
         source[1] = side(0) * seconds[k / 8 % seconds.len()];
-        source[2] = if side(1) > 0.0 {
-            limits.upper
-        } else {
-            limits.lower
-        };
+        source[2] = on_limit(2, side(1));
         source[3] = side(2) * 1e-7;
         seven::assert_solved_at_own_parameter(&Arm, description(), &source);
     }
@@ -458,7 +463,6 @@ fn near_the_shoulder_singularity_joint_3_trades_onto_its_limit() {
 /// 1e-10.
 #[test]
 fn within_1e_10_of_the_singular_wrist_joint_5_is_not_free() {
-    let limits = description().joints[2].limits.unwrap();
     let sixths = [2e-11, 5e-11, 9e-11, 9.9e-11];
     let mut rng = SplitMix64::new(2412);
     for k in 0..4_000 {
@@ -466,11 +470,7 @@ fn within_1e_10_of_the_singular_wrist_joint_5_is_not_free() {
         let side = |bit: usize| if k >> bit & 1 == 0 { 1.0 } else { -1.0 };
         source[5] = side(0) * sixths[k / 16 % sixths.len()];
         if k >> 1 & 1 == 0 {
-            source[2] = if side(2) > 0.0 {
-                limits.upper
-            } else {
-                limits.lower
-            };
+            source[2] = on_limit(2, side(2));
         }
         if k >> 3 & 1 == 0 {
             source[1] = side(2) * 2.2e-4;
@@ -487,7 +487,6 @@ fn within_1e_10_of_the_singular_wrist_joint_5_is_not_free() {
 /// within the limits and reproducing the pose within 1e-10.
 #[test]
 fn near_the_stretched_elbow_a_joint_the_followers_push_beyond_its_limit_is_held() {
-    let limit = |j: usize| description().joints[j].limits.unwrap();
     let elbows = [1e-6, 2e-6, 5e-6, 1e-5];
     let seconds = [1e-4, 1e-3, 1e-2];
     let mut rng = SplitMix64::new(2413);
@@ -496,15 +495,8 @@ fn near_the_stretched_elbow_a_joint_the_followers_push_beyond_its_limit_is_held(
         let side = |bit: usize| if k >> bit & 1 == 0 { 1.0 } else { -1.0 };
         source[3] = side(0) * elbows[k / 8 % elbows.len()];
         source[1] = side(1) * seconds[k / 32 % seconds.len()];
-        let at = |joint: usize| {
-            if side(2) > 0.0 {
-                limit(joint).upper
-            } else {
-                limit(joint).lower
-            }
-        };
-        source[4] = at(4);
-        source[5] = at(5);
+        source[4] = on_limit(4, side(2));
+        source[5] = on_limit(5, side(2));
         seven::assert_solved_at_own_parameter(&Arm, description(), &source);
     }
 }
@@ -521,7 +513,6 @@ fn near_the_stretched_elbow_a_joint_the_followers_push_beyond_its_limit_is_held(
 #[test]
 fn near_the_stretched_elbow_and_the_shoulder_singularity_joint_1_at_its_limit_is_held_on_the_arm_angle(
 ) {
-    let limit = |j: usize| description().joints[j].limits.unwrap();
     let elbows = [3e-8, 1e-7, 3e-7];
     let seconds = [1e-4, 1e-3, 3e-3];
     let mut rng = SplitMix64::new(2414);
@@ -530,16 +521,9 @@ fn near_the_stretched_elbow_and_the_shoulder_singularity_joint_1_at_its_limit_is
         let side = |bit: usize| if k >> bit & 1 == 0 { 1.0 } else { -1.0 };
         source[3] = side(0) * elbows[k / 16 % elbows.len()];
         source[1] = side(1) * seconds[k / 48 % seconds.len()];
-        let at = |joint: usize, bit: usize| {
-            if side(bit) > 0.0 {
-                limit(joint).upper
-            } else {
-                limit(joint).lower
-            }
-        };
-        source[0] = at(0, 2);
+        source[0] = on_limit(0, side(2));
         if k >> 3 & 1 == 0 {
-            source[5] = at(5, 2);
+            source[5] = on_limit(5, side(2));
         }
         seven::assert_solved_at_own_parameter(&Arm, description(), &source);
         // With the elbow stretched the shoulder–wrist line lies about |q2| off joint 1's axis,
