@@ -150,8 +150,8 @@ pub fn validate(pose: &Isometry3<f64>) -> Result<(), IkError> {
 /// [`validate`], then the rotation matrix of `pose` with its quaternion normalised: what the
 /// closed-form solvers solve for. A quaternion [`validate`] accepts may be off unit by up to
 /// [`ROTATION_TOLERANCE`]; read as unit, its matrix is off orthonormal by twice that, which the
-/// tool's length turns into a miss of the position (a Panda's flange 1e-9 off unit put the wrist
-/// 4e-10 m off); normalised, a solution reproduces the position exactly and the rotation to rounding.
+/// tool's length turns into a miss of the position (a Panda pose 6.5e-10 off unit was solved
+/// 4.2e-10 m off); normalised, a solution reproduces the position and the rotation to rounding.
 ///
 /// ```
 /// use dh_runtime::nalgebra::{Isometry3, Quaternion, Translation3, UnitQuaternion, Vector3};

@@ -57,7 +57,7 @@ impl<F, const N: usize> Clone for Goal<'_, F, N> {
 
 impl<F, const N: usize> Copy for Goal<'_, F, N> {}
 
-/// Joint values, their `(sin, cos)`, and the pose error there.
+/// Joint values, their `(sin, cos)`, and the errors there (the pose's, a held free parameter's).
 type Candidate<const N: usize> = ([f64; N], [(f64, f64); N], SVector<f64, 7>);
 
 /// The pose error `[t* − t; ω]` of `(rotation, translation)` against the target, ω the small
