@@ -100,11 +100,7 @@ pub fn emit(plan: &Plan, most: usize, ident: &syn::Ident, sin_cos_forward: bool)
                 seed: &[f64; 6],
             ) -> ::core::result::Result<::dh_runtime::Solutions<6, C>, ::dh_runtime::IkError> {
                 ::dh_runtime::__private::filled_in_place(|solutions| {
-                    let mode = if EVERY {
-                        ::dh_runtime::__private::Mode::Every
-                    } else {
-                        ::dh_runtime::__private::Mode::Branches
-                    };
+                    let mode = ::dh_runtime::__private::Mode::every(EVERY);
                     Self::inverse_into(pose, seed, mode, solutions)
                 })
             }

@@ -53,11 +53,7 @@ pub fn solver_at(
             free: f64,
         ) -> ::core::result::Result<::dh_runtime::Solutions<7, C>, ::dh_runtime::IkError> {
             ::dh_runtime::__private::filled_in_place(|solutions| {
-                let mode = if EVERY {
-                    ::dh_runtime::__private::Mode::Every
-                } else {
-                    ::dh_runtime::__private::Mode::Branches
-                };
+                let mode = ::dh_runtime::__private::Mode::every(EVERY);
                 Self::inverse_at_into(pose, free, &[0.0; 7], mode, solutions)
             })
         }

@@ -42,6 +42,20 @@ pub enum Mode {
     Branches,
 }
 
+impl Mode {
+    /// [`Every`](Mode::Every) for `true`, [`Branches`](Mode::Branches) for `false`: the generated
+    /// `inverse_set` and `inverse_at_set` take the mode as a const `bool` (a mode captured by the
+    /// closure that fills the set in place would be tested at run time on every branch).
+    #[inline(always)]
+    pub const fn every(every: bool) -> Mode {
+        if every {
+            Mode::Every
+        } else {
+            Mode::Branches
+        }
+    }
+}
+
 /// What a solve checks its branches against and that does not change while it runs: the plan (its
 /// limits and whether it is on the reversed chain; for generated code its `const` plan, so that
 /// they fold) and which solutions are wanted. Two words, passed by value down the hot path (in
